@@ -1,0 +1,85 @@
+cmake_minimum_required(VERSION 3.25)
+project(bis VERSION 0.1.0 DESCRIPTION "Benchmark platform for safe control"
+        LANGUAGES C CXX)
+
+option(BIS_BUILD_TESTS "Build the test suite" ON)
+option(BIS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(BIS_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# OFF builds only the SDK, the plugins and their SDK-level tests.
+option(BIS_BUILD_HOST "Build the host, the bis command and their tests" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Plugins export only their entry symbol; the host exports nothing.
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# build/bin holds the host; build/lib/bis/plugins the bundled plugins, the
+# same relative layout as an installed prefix, so the host finds them.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(BIS_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/bis/plugins)
+set(BIS_PLUGIN_INSTALL_DIR lib/bis/plugins)
+
+add_compile_options(-Wall -Wextra)
+if(BIS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+if(BIS_BUILD_HOST)
+  find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
+  find_package(fcl REQUIRED)
+  find_package(Protobuf REQUIRED)
+  find_package(gflags REQUIRED)
+endif()
+
+include(GNUInstallDirs)
+include(cmake/BisPlugin.cmake)
+
+# The public SDK: the C ABI and the header-only C++ helpers.
+add_library(bis_sdk INTERFACE)
+add_library(bis::sdk ALIAS bis_sdk)
+target_include_directories(bis_sdk INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/platform/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(bis_sdk INTERFACE Eigen3::Eigen)
+target_compile_features(bis_sdk INTERFACE cxx_std_20)
+
+if(BIS_BUILD_HOST)
+  add_subdirectory(proto)
+  add_subdirectory(platform)
+endif()
+add_subdirectory(plugins)
+
+if(BIS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BIS_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# Installed package: find_package(bis CONFIG REQUIRED) gives bis::sdk and
+# bis_add_plugin().
+include(CMakePackageConfigHelpers)
+install(DIRECTORY platform/include/bis DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS bis_sdk EXPORT bisTargets)
+install(EXPORT bisTargets NAMESPACE bis:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bis)
+configure_package_config_file(cmake/bisConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/bisConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bis)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/bisConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/bisConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/bisConfigVersion.cmake
+              cmake/BisPlugin.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bis)

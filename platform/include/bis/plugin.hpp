@@ -1,0 +1,474 @@
+// Header-only C++ wrapper over the plugin ABI (plugin_abi.h).
+//
+// A plugin author writes a plain class and exports it with one macro:
+//
+//   class MyController {
+//    public:
+//     static constexpr const char* kName = "my_controller";
+//     static constexpr const char* kVersion = "1.0.0";
+//     static constexpr const char* kSummary = "What it does, in one line.";
+//     static constexpr bis_param_decl kParams[] = {
+//         bis::real_param("gain", 1.0, 0.0, 100.0, "Correction gain."),
+//     };
+//     explicit MyController(const bis::Params& params);
+//     void compute_control(const bis::ControlInput& in, bis::ControlOutput& out);
+//   };
+//   BIS_PLUGIN_LIBRARY(bis::controller_plugin<MyController>())
+//
+// Robot models and agent policies follow the same pattern (see robot_plugin
+// and agent_plugin below for the methods they must have). The adapters turn
+// every exception into a status and message, so nothing throws across the
+// boundary; throw bis::Error to choose the status yourself.
+#ifndef BIS_PLUGIN_HPP_
+#define BIS_PLUGIN_HPP_
+
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "bis/plugin_abi.h"
+
+namespace bis {
+
+/// Largest state or control dimension the C++ helpers hold on the stack.
+inline constexpr int kMaxDim = 16;
+
+using Vec3 = Eigen::Vector3d;
+/// Dynamic-size vector with fixed capacity: no heap allocation per frame.
+using VecN = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDim, 1>;
+/// A 6 x n_x Jacobian of [c_r; c_r_dot] with fixed capacity.
+using Jacobian6 = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxDim>;
+using ConstVecMap = Eigen::Map<const Eigen::VectorXd>;
+using ConstMatMap = Eigen::Map<const Eigen::MatrixXd>;
+
+/// An error with a chosen status; the adapters report it across the ABI.
+class Error : public std::runtime_error {
+ public:
+  Error(bis_status status, const std::string& what)
+      : std::runtime_error(what), status_(status) {}
+  bis_status status() const { return status_; }
+
+ private:
+  bis_status status_;
+};
+
+/// Declares a real parameter (inclusive range).
+constexpr bis_param_decl real_param(const char* name, double default_value,
+                                    double min_value, double max_value,
+                                    const char* doc) {
+  return {name,      BIS_PARAM_REAL, default_value, min_value,
+          max_value, nullptr,        doc};
+}
+/// Declares an integer parameter (inclusive range).
+constexpr bis_param_decl integer_param(const char* name, int default_value,
+                                       int min_value, int max_value,
+                                       const char* doc) {
+  return {name,
+          BIS_PARAM_INTEGER,
+          static_cast<double>(default_value),
+          static_cast<double>(min_value),
+          static_cast<double>(max_value),
+          nullptr,
+          doc};
+}
+/// Declares a boolean parameter (0 or 1).
+constexpr bis_param_decl bool_param(const char* name, bool default_value,
+                                    const char* doc) {
+  return {name, BIS_PARAM_BOOL, default_value ? 1.0 : 0.0, 0.0, 1.0, nullptr,
+          doc};
+}
+/// Declares a choice among '|'-separated names; the value is the index.
+constexpr bis_param_decl choice_param(const char* name, int default_index,
+                                      int choice_count, const char* choices,
+                                      const char* doc) {
+  return {name,
+          BIS_PARAM_CHOICE,
+          static_cast<double>(default_index),
+          0.0,
+          static_cast<double>(choice_count - 1),
+          choices,
+          doc};
+}
+
+/// The parameters of one instance: declared defaults overridden by the
+/// values given to create(). Looking up an undeclared name throws.
+class Params {
+ public:
+  Params(const bis_param_decl* decls, uint32_t decl_count,
+         const bis_param_value* values, uint32_t value_count)
+      : decls_(decls), count_(decl_count) {
+    if (count_ > kMaxParams) throw Error(BIS_STATUS_INTERNAL, "too many params");
+    for (uint32_t i = 0; i < count_; ++i) values_[i] = decls[i].default_value;
+    for (uint32_t j = 0; j < value_count; ++j) {
+      values_[index(values[j].name)] = values[j].value;
+    }
+  }
+  /// The value of a real (or any) parameter.
+  double real(std::string_view name) const { return values_[index(name)]; }
+  /// The value of an integer parameter.
+  int integer(std::string_view name) const {
+    return static_cast<int>(std::lround(real(name)));
+  }
+  /// The value of a boolean parameter.
+  bool flag(std::string_view name) const { return real(name) != 0.0; }
+  /// The index of a choice parameter's value.
+  int choice(std::string_view name) const { return integer(name); }
+
+ private:
+  static constexpr uint32_t kMaxParams = 64;
+  uint32_t index(std::string_view name) const {
+    for (uint32_t i = 0; i < count_; ++i) {
+      if (name == decls_[i].name) return i;
+    }
+    throw Error(BIS_STATUS_INVALID_ARGUMENT,
+                "unknown parameter '" + std::string(name) + "'");
+  }
+  const bis_param_decl* decls_;
+  uint32_t count_;
+  double values_[kMaxParams];
+};
+
+/// One obstacle pair seen from C++.
+struct ObstaclePair {
+  const bis_obstacle_pair* raw;
+  double distance() const { return raw->distance; }
+  double distance_rate() const { return raw->distance_rate; }
+  Eigen::Map<const Vec3> robot_point() const {
+    return Eigen::Map<const Vec3>(raw->robot_point);
+  }
+  Eigen::Map<const Vec3> robot_point_velocity() const {
+    return Eigen::Map<const Vec3>(raw->robot_point_velocity);
+  }
+  Eigen::Map<const Vec3> obstacle_point() const {
+    return Eigen::Map<const Vec3>(raw->obstacle_point);
+  }
+  Eigen::Map<const Vec3> obstacle_point_velocity() const {
+    return Eigen::Map<const Vec3>(raw->obstacle_point_velocity);
+  }
+  Eigen::Map<const Vec3> obstacle_point_acceleration() const {
+    return Eigen::Map<const Vec3>(raw->obstacle_point_acceleration);
+  }
+};
+
+/// The controller's input seen from C++ (maps over the host's buffers).
+struct ControlInput {
+  explicit ControlInput(const bis_control_input& in)
+      : raw(&in),
+        x(in.x, in.state_dim),
+        u0(in.u0, in.control_dim),
+        f(in.f, in.state_dim),
+        g(in.g, in.state_dim, in.control_dim),
+        u_min(in.u_min, in.control_dim),
+        u_max(in.u_max, in.control_dim) {}
+  const bis_control_input* raw;
+  ConstVecMap x, u0, f;
+  ConstMatMap g;
+  ConstVecMap u_min, u_max;
+  double dt() const { return raw->dt; }
+  int state_dim() const { return static_cast<int>(raw->state_dim); }
+  int control_dim() const { return static_cast<int>(raw->control_dim); }
+  int pair_count() const { return static_cast<int>(raw->pair_count); }
+  ObstaclePair pair(int i) const { return ObstaclePair{&raw->pairs[i]}; }
+  /// The 6 x n_x Jacobian of pair i.
+  ConstMatMap jacobian(int i) const {
+    return ConstMatMap(raw->pairs[i].jacobian, 6, raw->state_dim);
+  }
+};
+
+/// The controller's output seen from C++. u starts as u0.
+struct ControlOutput {
+  explicit ControlOutput(bis_control_output& out, int control_dim)
+      : raw(&out), u(out.u, control_dim), lg_phi(out.lg_phi, control_dim) {}
+  bis_control_output* raw;
+  Eigen::Map<Eigen::VectorXd> u;
+  Eigen::Map<Eigen::VectorXd> lg_phi;
+};
+
+namespace detail {
+
+inline void write_message(bis_message* message, const char* text) {
+  if (message == nullptr || message->text == nullptr || message->capacity == 0)
+    return;
+  std::snprintf(message->text, message->capacity, "%s", text);
+}
+
+// Runs fn, turning every exception into a status and message.
+template <class Fn>
+bis_status guarded(bis_message* message, Fn&& fn) noexcept {
+  try {
+    fn();
+    return BIS_STATUS_OK;
+  } catch (const Error& e) {
+    write_message(message, e.what());
+    return e.status();
+  } catch (const std::exception& e) {
+    write_message(message, e.what());
+    return BIS_STATUS_INTERNAL;
+  } catch (...) {
+    write_message(message, "unknown exception");
+    return BIS_STATUS_INTERNAL;
+  }
+}
+
+template <class T>
+constexpr uint32_t param_count() {
+  return static_cast<uint32_t>(sizeof(T::kParams) / sizeof(T::kParams[0]));
+}
+
+template <class T>
+bis_status create(const bis_param_value* values, uint32_t value_count,
+                  void** instance, bis_message* message) noexcept {
+  return guarded(message, [&] {
+    Params params(T::kParams, param_count<T>(), values, value_count);
+    *instance = new T(params);
+  });
+}
+
+template <class T>
+void destroy(void* instance) noexcept {
+  delete static_cast<T*>(instance);
+}
+
+template <class T>
+constexpr bis_plugin_info info(bis_kind kind, uint32_t struct_size) {
+  return {BIS_ABI_MAJOR, BIS_ABI_MINOR, struct_size,   kind,
+          T::kName,      T::kVersion,   T::kSummary,   T::kParams,
+          param_count<T>(), &create<T>, &destroy<T>};
+}
+
+// Fixed-size Eigen types of a robot model with compile-time dimensions.
+template <class T>
+struct RobotTypes {
+  static constexpr int NX = T::kStateDim;
+  static constexpr int NU = T::kControlDim;
+  using State = Eigen::Matrix<double, NX, 1>;
+  using Control = Eigen::Matrix<double, NU, 1>;
+  using InputMatrix = Eigen::Matrix<double, NX, NU>;
+  using StateMatrix = Eigen::Matrix<double, NX, NX>;
+  using PointJacobian = Eigen::Matrix<double, 6, NX>;
+};
+
+template <class T>
+struct RobotAdapter {
+  using Ty = RobotTypes<T>;
+  using State = typename Ty::State;
+  using Control = typename Ty::Control;
+  static T& self(void* p) { return *static_cast<T*>(p); }
+  static State state(const double* x) { return Eigen::Map<const State>(x); }
+
+  static bis_status describe(void* p, bis_robot_description* out,
+                             bis_message* m) noexcept {
+    return guarded(m, [&] {
+      out->state_dim = Ty::NX;
+      out->control_dim = Ty::NU;
+      out->workspace_dim = static_cast<uint32_t>(self(p).workspace_dim());
+      out->body_count = static_cast<uint32_t>(self(p).body_count());
+    });
+  }
+  static bis_status initial_state(void* p, double* x, bis_message* m) noexcept {
+    return guarded(m,
+                   [&] { Eigen::Map<State>(x) = self(p).initial_state(); });
+  }
+  static bis_status limits(void* p, double* x_min, double* x_max, double* u_min,
+                           double* u_max, bis_message* m) noexcept {
+    return guarded(m, [&] {
+      State xl, xh;
+      Control ul, uh;
+      self(p).limits(xl, xh, ul, uh);
+      Eigen::Map<State>(x_min) = xl;
+      Eigen::Map<State>(x_max) = xh;
+      Eigen::Map<Control>(u_min) = ul;
+      Eigen::Map<Control>(u_max) = uh;
+    });
+  }
+  static bis_status dynamics(void* p, const double* x, double* f, double* g,
+                             bis_message* m) noexcept {
+    return guarded(m, [&] {
+      State fx;
+      typename Ty::InputMatrix gx;
+      self(p).dynamics(state(x), fx, gx);
+      Eigen::Map<State>(f) = fx;
+      Eigen::Map<typename Ty::InputMatrix>(g) = gx;
+    });
+  }
+  static bis_status dynamics_jacobian(void* p, const double* x, const double* u,
+                                      double* jac, bis_message* m) noexcept {
+    return guarded(m, [&] {
+      typename Ty::StateMatrix a;
+      self(p).dynamics_jacobian(state(x), Eigen::Map<const Control>(u), a);
+      Eigen::Map<typename Ty::StateMatrix>(jac) = a;
+    });
+  }
+  static bis_status project_state(void* p, double* x, bis_message* m) noexcept {
+    return guarded(m, [&] {
+      State s = state(x);
+      self(p).project_state(s);
+      Eigen::Map<State>(x) = s;
+    });
+  }
+  static bis_status bodies(void* p, bis_body* out, bis_message* m) noexcept {
+    return guarded(m, [&] { self(p).bodies(out); });
+  }
+  static bis_status body_poses(void* p, const double* x, bis_segment* poses,
+                               bis_message* m) noexcept {
+    return guarded(m, [&] { self(p).body_poses(state(x), poses); });
+  }
+  static bis_status point_jacobian(void* p, const double* x, uint32_t body,
+                                   const double* point, double* velocity,
+                                   double* jac, bis_message* m) noexcept {
+    return guarded(m, [&] {
+      if (body >= static_cast<uint32_t>(self(p).body_count()))
+        throw Error(BIS_STATUS_INVALID_ARGUMENT, "body index out of range");
+      Vec3 v;
+      typename Ty::PointJacobian j;
+      self(p).point_jacobian(state(x), static_cast<int>(body),
+                             Eigen::Map<const Vec3>(point), v, j);
+      Eigen::Map<Vec3>(velocity) = v;
+      Eigen::Map<typename Ty::PointJacobian>(jac) = j;
+    });
+  }
+  static bis_status end_effector(void* p, const double* x, double* position,
+                                 double* velocity, bis_message* m) noexcept {
+    return guarded(m, [&] {
+      Vec3 pos, vel;
+      self(p).end_effector(state(x), pos, vel);
+      Eigen::Map<Vec3>(position) = pos;
+      Eigen::Map<Vec3>(velocity) = vel;
+    });
+  }
+  static bis_status reference_control(void* p, const double* x,
+                                      const double* goal_position,
+                                      const double* goal_velocity, double* u0,
+                                      bis_message* m) noexcept {
+    return guarded(m, [&] {
+      Eigen::Map<Control>(u0) = self(p).reference_control(
+          state(x), Eigen::Map<const Vec3>(goal_position),
+          Eigen::Map<const Vec3>(goal_velocity));
+    });
+  }
+};
+
+template <class T>
+struct ControllerAdapter {
+  static bis_status compute_control(void* p, const bis_control_input* in,
+                                    bis_control_output* out,
+                                    bis_message* m) noexcept {
+    return guarded(m, [&] {
+      if (in == nullptr || out == nullptr || in->pair_count == 0)
+        throw Error(BIS_STATUS_INVALID_ARGUMENT, "no input or no pairs");
+      ControlInput input(*in);
+      ControlOutput output(*out, input.control_dim());
+      output.u = input.u0;
+      output.lg_phi.setZero();
+      out->phi = out->lf_phi = out->slack = 0.0;
+      out->critical_pair = 0;
+      out->intervened = 0;
+      out->active_constraints = 0;
+      out->solver_status = BIS_SOLVER_NOT_RUN;
+      static_cast<T*>(p)->compute_control(input, output);
+    });
+  }
+};
+
+template <class T>
+struct AgentAdapter {
+  static bis_status act(void* p, const bis_agent_input* in, double* accel,
+                        bis_message* m) noexcept {
+    return guarded(m, [&] {
+      const int n = static_cast<int>(in->dim);
+      if (n < 1 || n > 3) throw Error(BIS_STATUS_INVALID_ARGUMENT, "bad dim");
+      Vec3 pos = Vec3::Zero(), vel = Vec3::Zero(), gp = Vec3::Zero(),
+           gv = Vec3::Zero(), noise = Vec3::Zero();
+      for (int i = 0; i < n; ++i) {
+        pos[i] = in->position[i];
+        vel[i] = in->velocity[i];
+        gp[i] = in->goal_position[i];
+        gv[i] = in->goal_velocity[i];
+        noise[i] = in->standard_normals[i];
+      }
+      const Vec3 a = static_cast<T*>(p)->act(n, pos, vel, gp, gv, noise);
+      for (int i = 0; i < n; ++i) accel[i] = a[i];
+    });
+  }
+};
+
+}  // namespace detail
+
+/// The ABI table of a robot model class T. T must declare kName, kVersion,
+/// kSummary, kParams, kStateDim, kControlDim, a constructor from Params and:
+///   int workspace_dim() const; int body_count() const;
+///   void bodies(bis_body*) const; State initial_state() const;
+///   void limits(State&, State&, Control&, Control&) const;
+///   void dynamics(const State&, State& f, InputMatrix& g) const;
+///   void dynamics_jacobian(const State&, const Control&, StateMatrix&) const;
+///   void project_state(State&) const;
+///   void body_poses(const State&, bis_segment*) const;
+///   void point_jacobian(const State&, int body, const Vec3& point,
+///                       Vec3& velocity, PointJacobian&) const;
+///   void end_effector(const State&, Vec3& position, Vec3& velocity) const;
+///   Control reference_control(const State&, const Vec3& goal_position,
+///                             const Vec3& goal_velocity) const;
+template <class T>
+const bis_plugin_info* robot_plugin() {
+  using A = detail::RobotAdapter<T>;
+  static const bis_robot_plugin table = {
+      detail::info<T>(BIS_KIND_ROBOT, sizeof(bis_robot_plugin)),
+      &A::describe,
+      &A::initial_state,
+      &A::limits,
+      &A::dynamics,
+      &A::dynamics_jacobian,
+      &A::project_state,
+      &A::bodies,
+      &A::body_poses,
+      &A::point_jacobian,
+      &A::end_effector,
+      &A::reference_control};
+  return &table.info;
+}
+
+/// The ABI table of a controller class T with
+///   void compute_control(const ControlInput&, ControlOutput&);
+/// output.u starts equal to u0 and the diagnostics at zero.
+template <class T>
+const bis_plugin_info* controller_plugin() {
+  static const bis_controller_plugin table = {
+      detail::info<T>(BIS_KIND_CONTROLLER, sizeof(bis_controller_plugin)),
+      &detail::ControllerAdapter<T>::compute_control};
+  return &table.info;
+}
+
+/// The ABI table of an agent policy class T with
+///   Vec3 act(int dim, const Vec3& position, const Vec3& velocity,
+///            const Vec3& goal_position, const Vec3& goal_velocity,
+///            const Vec3& standard_normals);
+/// (components beyond dim are zero and ignored).
+template <class T>
+const bis_plugin_info* agent_plugin() {
+  static const bis_agent_plugin table = {
+      detail::info<T>(BIS_KIND_AGENT, sizeof(bis_agent_plugin)),
+      &detail::AgentAdapter<T>::act};
+  return &table.info;
+}
+
+}  // namespace bis
+
+/// Exports the plugins of this library: BIS_PLUGIN_LIBRARY(bis::robot_plugin<A>(), ...).
+#define BIS_PLUGIN_LIBRARY(...)                                              \
+  extern "C" BIS_PLUGIN_EXPORT const bis_library* bis_plugin_library(void) { \
+    static const bis_plugin_info* const plugins[] = {__VA_ARGS__};           \
+    static const bis_library library = {                                     \
+        BIS_ABI_MAJOR, BIS_ABI_MINOR, sizeof(bis_library),                   \
+        static_cast<uint32_t>(sizeof(plugins) / sizeof(plugins[0])),         \
+        plugins};                                                            \
+    return &library;                                                         \
+  }
+
+#endif  // BIS_PLUGIN_HPP_
