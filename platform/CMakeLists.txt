@@ -1,1 +1,2 @@
-# Host.
+add_subdirectory(src)
+add_subdirectory(tools)

@@ -11,7 +11,8 @@
 //         bis::real_param("gain", 1.0, 0.0, 100.0, "Correction gain."),
 //     };
 //     explicit MyController(const bis::Params& params);
-//     void compute_control(const bis::ControlInput& in, bis::ControlOutput& out);
+//     void compute_control(const bis::ControlInput& in, bis::ControlOutput&
+//     out);
 //   };
 //   BIS_PLUGIN_LIBRARY(bis::controller_plugin<MyController>())
 //
@@ -63,8 +64,8 @@ class Error : public std::runtime_error {
 constexpr bis_param_decl real_param(const char* name, double default_value,
                                     double min_value, double max_value,
                                     const char* doc) {
-  return {name,      BIS_PARAM_REAL, default_value, min_value,
-          max_value, nullptr,        doc};
+  return {name, BIS_PARAM_REAL, default_value, min_value, max_value, nullptr,
+          doc};
 }
 /// Declares an integer parameter (inclusive range).
 constexpr bis_param_decl integer_param(const char* name, int default_value,
@@ -104,7 +105,8 @@ class Params {
   Params(const bis_param_decl* decls, uint32_t decl_count,
          const bis_param_value* values, uint32_t value_count)
       : decls_(decls), count_(decl_count) {
-    if (count_ > kMaxParams) throw Error(BIS_STATUS_INTERNAL, "too many params");
+    if (count_ > kMaxParams)
+      throw Error(BIS_STATUS_INTERNAL, "too many params");
     for (uint32_t i = 0; i < count_; ++i) values_[i] = decls[i].default_value;
     for (uint32_t j = 0; j < value_count; ++j) {
       values_[index(values[j].name)] = values[j].value;
@@ -238,9 +240,9 @@ void destroy(void* instance) noexcept {
 
 template <class T>
 constexpr bis_plugin_info info(bis_kind kind, uint32_t struct_size) {
-  return {BIS_ABI_MAJOR, BIS_ABI_MINOR, struct_size,   kind,
-          T::kName,      T::kVersion,   T::kSummary,   T::kParams,
-          param_count<T>(), &create<T>, &destroy<T>};
+  return {BIS_ABI_MAJOR,    BIS_ABI_MINOR, struct_size, kind,
+          T::kName,         T::kVersion,   T::kSummary, T::kParams,
+          param_count<T>(), &create<T>,    &destroy<T>};
 }
 
 // Fixed-size Eigen types of a robot model with compile-time dimensions.
@@ -270,11 +272,14 @@ struct RobotAdapter {
       out->control_dim = Ty::NU;
       out->workspace_dim = static_cast<uint32_t>(self(p).workspace_dim());
       out->body_count = static_cast<uint32_t>(self(p).body_count());
+      out->angular_states = 0;
+      if constexpr (requires { T::kAngularStates; }) {
+        out->angular_states = T::kAngularStates;
+      }
     });
   }
   static bis_status initial_state(void* p, double* x, bis_message* m) noexcept {
-    return guarded(m,
-                   [&] { Eigen::Map<State>(x) = self(p).initial_state(); });
+    return guarded(m, [&] { Eigen::Map<State>{x} = self(p).initial_state(); });
   }
   static bis_status limits(void* p, double* x_min, double* x_max, double* u_min,
                            double* u_max, bis_message* m) noexcept {
@@ -282,10 +287,10 @@ struct RobotAdapter {
       State xl, xh;
       Control ul, uh;
       self(p).limits(xl, xh, ul, uh);
-      Eigen::Map<State>(x_min) = xl;
-      Eigen::Map<State>(x_max) = xh;
-      Eigen::Map<Control>(u_min) = ul;
-      Eigen::Map<Control>(u_max) = uh;
+      Eigen::Map<State>{x_min} = xl;
+      Eigen::Map<State>{x_max} = xh;
+      Eigen::Map<Control>{u_min} = ul;
+      Eigen::Map<Control>{u_max} = uh;
     });
   }
   static bis_status dynamics(void* p, const double* x, double* f, double* g,
@@ -294,8 +299,8 @@ struct RobotAdapter {
       State fx;
       typename Ty::InputMatrix gx;
       self(p).dynamics(state(x), fx, gx);
-      Eigen::Map<State>(f) = fx;
-      Eigen::Map<typename Ty::InputMatrix>(g) = gx;
+      Eigen::Map<State>{f} = fx;
+      Eigen::Map<typename Ty::InputMatrix>{g} = gx;
     });
   }
   static bis_status dynamics_jacobian(void* p, const double* x, const double* u,
@@ -303,14 +308,14 @@ struct RobotAdapter {
     return guarded(m, [&] {
       typename Ty::StateMatrix a;
       self(p).dynamics_jacobian(state(x), Eigen::Map<const Control>(u), a);
-      Eigen::Map<typename Ty::StateMatrix>(jac) = a;
+      Eigen::Map<typename Ty::StateMatrix>{jac} = a;
     });
   }
   static bis_status project_state(void* p, double* x, bis_message* m) noexcept {
     return guarded(m, [&] {
       State s = state(x);
       self(p).project_state(s);
-      Eigen::Map<State>(x) = s;
+      Eigen::Map<State>{x} = s;
     });
   }
   static bis_status bodies(void* p, bis_body* out, bis_message* m) noexcept {
@@ -330,8 +335,8 @@ struct RobotAdapter {
       typename Ty::PointJacobian j;
       self(p).point_jacobian(state(x), static_cast<int>(body),
                              Eigen::Map<const Vec3>(point), v, j);
-      Eigen::Map<Vec3>(velocity) = v;
-      Eigen::Map<typename Ty::PointJacobian>(jac) = j;
+      Eigen::Map<Vec3>{velocity} = v;
+      Eigen::Map<typename Ty::PointJacobian>{jac} = j;
     });
   }
   static bis_status end_effector(void* p, const double* x, double* position,
@@ -339,8 +344,8 @@ struct RobotAdapter {
     return guarded(m, [&] {
       Vec3 pos, vel;
       self(p).end_effector(state(x), pos, vel);
-      Eigen::Map<Vec3>(position) = pos;
-      Eigen::Map<Vec3>(velocity) = vel;
+      Eigen::Map<Vec3>{position} = pos;
+      Eigen::Map<Vec3>{velocity} = vel;
     });
   }
   static bis_status reference_control(void* p, const double* x,
@@ -348,7 +353,7 @@ struct RobotAdapter {
                                       const double* goal_velocity, double* u0,
                                       bis_message* m) noexcept {
     return guarded(m, [&] {
-      Eigen::Map<Control>(u0) = self(p).reference_control(
+      Eigen::Map<Control>{u0} = self(p).reference_control(
           state(x), Eigen::Map<const Vec3>(goal_position),
           Eigen::Map<const Vec3>(goal_velocity));
     });
@@ -404,6 +409,8 @@ struct AgentAdapter {
 /// The ABI table of a robot model class T. T must declare kName, kVersion,
 /// kSummary, kParams, kStateDim, kControlDim, a constructor from Params and:
 ///   int workspace_dim() const; int body_count() const;
+/// and optionally `static constexpr uint64_t kAngularStates` (bit i: state
+/// component i is an angle in (-pi, pi]), plus:
 ///   void bodies(bis_body*) const; State initial_state() const;
 ///   void limits(State&, State&, Control&, Control&) const;
 ///   void dynamics(const State&, State& f, InputMatrix& g) const;
@@ -460,15 +467,15 @@ const bis_plugin_info* agent_plugin() {
 
 }  // namespace bis
 
-/// Exports the plugins of this library: BIS_PLUGIN_LIBRARY(bis::robot_plugin<A>(), ...).
-#define BIS_PLUGIN_LIBRARY(...)                                              \
-  extern "C" BIS_PLUGIN_EXPORT const bis_library* bis_plugin_library(void) { \
-    static const bis_plugin_info* const plugins[] = {__VA_ARGS__};           \
-    static const bis_library library = {                                     \
-        BIS_ABI_MAJOR, BIS_ABI_MINOR, sizeof(bis_library),                   \
-        static_cast<uint32_t>(sizeof(plugins) / sizeof(plugins[0])),         \
-        plugins};                                                            \
-    return &library;                                                         \
+/// Exports the plugins of this library:
+/// BIS_PLUGIN_LIBRARY(bis::robot_plugin<A>(), ...).
+#define BIS_PLUGIN_LIBRARY(...)                                                \
+  extern "C" BIS_PLUGIN_EXPORT const bis_library* bis_plugin_library(void) {   \
+    static const bis_plugin_info* const plugins[] = {__VA_ARGS__};             \
+    static const bis_library library = {                                       \
+        BIS_ABI_MAJOR, BIS_ABI_MINOR, sizeof(bis_library),                     \
+        static_cast<uint32_t>(sizeof(plugins) / sizeof(plugins[0])), plugins}; \
+    return &library;                                                           \
   }
 
 #endif  // BIS_PLUGIN_HPP_

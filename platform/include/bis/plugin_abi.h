@@ -116,6 +116,9 @@ typedef struct bis_robot_description {
   uint32_t control_dim;   /* n_u */
   uint32_t workspace_dim; /* 2 (planar: all z are 0) or 3 */
   uint32_t body_count;
+  /* Bit i set: state component i is an angle kept in (-pi, pi], so the host
+   * wraps differences of it (estimation innovations, finite differences). */
+  uint64_t angular_states;
 } bis_robot_description;
 
 /* A rigid body for collision geometry. A sphere is centred at its segment's
@@ -183,7 +186,7 @@ typedef struct bis_obstacle_pair {
   double obstacle_point_velocity[3];
   double obstacle_point_acceleration[3]; /* estimated; 0 when unknown */
   uint32_t body;                         /* robot body holding c_r */
-  const double* jacobian; /* 6 x n_x column-major: d[c_r; c_r_dot]/dx */
+  const double* jacobian;       /* 6 x n_x column-major: d[c_r; c_r_dot]/dx */
   const double* obstacle_state; /* the obstacle's estimated state */
   uint32_t obstacle_state_dim;
 } bis_obstacle_pair;

@@ -1,0 +1,35 @@
+# The host library: everything the `bis` command does, so tests and
+# benchmarks link the same code.
+find_package(Git QUIET)
+set(BIS_GIT_COMMIT "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    OUTPUT_VARIABLE BIS_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+    ERROR_QUIET RESULT_VARIABLE git_rc)
+  if(NOT git_rc EQUAL 0)
+    set(BIS_GIT_COMMIT "unknown")
+  endif()
+endif()
+configure_file(build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.h @ONLY)
+
+add_library(bis_host STATIC
+  geometry/closest_points.cc
+  io/proto_io.cc
+  loader/content_hash.cc
+  loader/instances.cc
+  loader/nearest_name.cc
+  loader/params.cc
+  loader/plugin_registry.cc
+  metrics/episode_metrics.cc
+  results/provenance.cc
+  run/run_plan.cc
+  scenario/generator.cc
+  scenario/scenario_set.cc
+  sim/agent.cc
+  sim/episode.cc
+  sim/kalman_filter.cc)
+target_include_directories(bis_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(bis_host PUBLIC bis::sdk bis_proto Boost::filesystem
+                      fcl ${CMAKE_DL_LIBS} Threads::Threads)

@@ -1,0 +1,92 @@
+#include "geometry/closest_points.h"
+
+#include <fcl/narrowphase/distance.h>
+
+#include <Eigen/Geometry>
+#include <limits>
+#include <stdexcept>
+
+namespace bis::host {
+
+struct ClosestPointQuery::Shape {
+  std::shared_ptr<fcl::CollisionGeometry<double>> geometry;
+  bool capsule = false;
+};
+
+namespace {
+
+// FCL's capsule is centred at the origin along z: place it on [a, b].
+fcl::Transform3d capsule_pose(const bis_segment& s) {
+  const Eigen::Vector3d a(s.a), b(s.b);
+  const Eigen::Vector3d axis = b - a;
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  tf.translation() = 0.5 * (a + b);
+  const double len = axis.norm();
+  if (len > 0) {
+    tf.linear() =
+        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / len)
+            .toRotationMatrix();
+  }
+  return tf;
+}
+
+}  // namespace
+
+ClosestPointQuery::ClosestPointQuery(const std::vector<bis_body>& bodies,
+                                     const std::vector<bis_segment>& poses,
+                                     double obstacle_radius) {
+  if (bodies.size() != poses.size())
+    throw std::invalid_argument("bodies and poses differ in count");
+  for (size_t i = 0; i < bodies.size(); ++i) {
+    const Eigen::Vector3d a(poses[i].a), b(poses[i].b);
+    const double len = (b - a).norm();
+    Shape shape;
+    if (bodies[i].shape == BIS_SHAPE_CAPSULE && len > 0) {
+      shape.geometry = std::make_shared<fcl::Capsuled>(bodies[i].radius, len);
+      shape.capsule = true;
+    } else {
+      shape.geometry = std::make_shared<fcl::Sphered>(bodies[i].radius);
+    }
+    shapes_.push_back(std::move(shape));
+  }
+  obstacle_ = std::make_shared<fcl::Sphered>(obstacle_radius);
+}
+
+ClosestPointQuery::~ClosestPointQuery() = default;
+ClosestPointQuery::ClosestPointQuery(ClosestPointQuery&&) noexcept = default;
+ClosestPointQuery& ClosestPointQuery::operator=(ClosestPointQuery&&) noexcept =
+    default;
+
+ClosestPoints ClosestPointQuery::query(const bis_segment* poses,
+                                       const Eigen::Vector3d& center) const {
+  ClosestPoints best;
+  best.distance = std::numeric_limits<double>::infinity();
+  fcl::Transform3d obstacle_tf = fcl::Transform3d::Identity();
+  obstacle_tf.translation() = center;
+  fcl::DistanceRequestd request;
+  request.enable_nearest_points = true;
+  request.enable_signed_distance = true;
+  for (size_t i = 0; i < shapes_.size(); ++i) {
+    fcl::Transform3d tf = fcl::Transform3d::Identity();
+    if (shapes_[i].capsule) {
+      tf = capsule_pose(poses[i]);
+    } else {
+      tf.translation() = Eigen::Vector3d(poses[i].a);
+    }
+    fcl::DistanceResultd result;
+    fcl::distance(shapes_[i].geometry.get(), tf, obstacle_.get(), obstacle_tf,
+                  request, result);
+    if (result.min_distance < best.distance) {
+      best.distance = result.min_distance;
+      best.body = static_cast<uint32_t>(i);
+      best.robot = result.nearest_points[0];
+      best.obstacle = result.nearest_points[1];
+    }
+  }
+  // Overlapping shapes have no positive distance; the benchmark's bodies are
+  // points and lines, so this only guards the division in d_dot.
+  if (best.distance < 1e-12) best.distance = 1e-12;
+  return best;
+}
+
+}  // namespace bis::host

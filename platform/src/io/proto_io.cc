@@ -1,0 +1,142 @@
+#include "io/proto_io.h"
+
+#include <fcntl.h>
+#include <google/protobuf/io/coded_stream.h>
+#include <google/protobuf/io/tokenizer.h>
+#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
+#include <google/protobuf/text_format.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace bis::host {
+namespace {
+
+// Collects the first text-format error with its position.
+class FirstError : public google::protobuf::io::ErrorCollector {
+ public:
+  void AddError(int line, google::protobuf::io::ColumnNumber column,
+                const std::string& message) override {
+    if (!has_error) {
+      has_error = true;
+      // The parser counts from 0; editors count from 1.
+      text = std::to_string(line + 1) + ":" + std::to_string(column + 1) +
+             ": " + message;
+    }
+  }
+  void AddWarning(int, google::protobuf::io::ColumnNumber,
+                  const std::string&) override {}
+  bool has_error = false;
+  std::string text;
+};
+
+std::string read_all(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FileError(path.string() + ": cannot open for reading");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
+}  // namespace
+
+bool is_binary_path(const std::filesystem::path& path) {
+  const auto ext = path.extension().string();
+  return ext == ".binpb" || ext == ".pb";
+}
+
+void read_proto(const std::filesystem::path& path,
+                google::protobuf::Message* message) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw FileError(path.string() + ": no such file");
+  const std::string data = read_all(path);
+  message->Clear();
+  if (is_binary_path(path)) {
+    google::protobuf::io::ArrayInputStream raw(data.data(),
+                                               static_cast<int>(data.size()));
+    google::protobuf::io::CodedInputStream coded(&raw);
+    // Result files of large sweeps exceed protobuf's default 64 MB guard.
+    coded.SetTotalBytesLimit(std::numeric_limits<int>::max());
+    if (!message->ParseFromCodedStream(&coded) ||
+        !coded.ConsumedEntireMessage())
+      throw FileError(path.string() + ": not a valid binary " +
+                      message->GetTypeName() + " (corrupt or truncated)");
+    return;
+  }
+  google::protobuf::TextFormat::Parser parser;
+  FirstError errors;
+  parser.RecordErrorsTo(&errors);
+  if (!parser.ParseFromString(data, message)) {
+    throw FileError(path.string() + ":" +
+                    (errors.has_error ? errors.text
+                                      : std::string("cannot parse as ") +
+                                            message->GetTypeName()));
+  }
+}
+
+std::string serialize_deterministic(const google::protobuf::Message& message) {
+  std::string out;
+  google::protobuf::io::StringOutputStream raw(&out);
+  google::protobuf::io::CodedOutputStream coded(&raw);
+  coded.SetSerializationDeterministic(true);
+  message.SerializeToCodedStream(&coded);
+  coded.Trim();
+  return out;
+}
+
+void write_text_file(const std::filesystem::path& path, const std::string& text,
+                     bool overwrite) {
+  std::error_code ec;
+  if (!overwrite && std::filesystem::exists(path, ec))
+    throw FileError(path.string() +
+                    ": already exists (pass --force to replace it)");
+  const auto dir =
+      path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  std::filesystem::create_directories(dir, ec);
+  const std::filesystem::path tmp =
+      dir /
+      ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()));
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0)
+    throw FileError(path.string() + ": cannot write: " + std::strerror(errno));
+  size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw FileError(path.string() + ": cannot write: " + why);
+    }
+    done += static_cast<size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    ::unlink(tmp.c_str());
+    throw FileError(path.string() + ": cannot flush to disk");
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw FileError(path.string() + ": cannot rename into place: " + why);
+  }
+}
+
+void write_proto(const std::filesystem::path& path,
+                 const google::protobuf::Message& message, bool overwrite) {
+  std::string data;
+  if (is_binary_path(path)) {
+    data = serialize_deterministic(message);
+  } else {
+    google::protobuf::TextFormat::Printer printer;
+    printer.PrintToString(message, &data);
+  }
+  write_text_file(path, data, overwrite);
+}
+
+}  // namespace bis::host

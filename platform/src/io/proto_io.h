@@ -1,0 +1,45 @@
+// Reading and writing protocol files: text format for hand-written files,
+// binary for large ones, chosen by extension, with errors that name the file.
+#ifndef BIS_HOST_IO_PROTO_IO_H_
+#define BIS_HOST_IO_PROTO_IO_H_
+
+#include <google/protobuf/message.h>
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+namespace bis::host {
+
+/// A file that cannot be read, parsed or written; what() is one line naming
+/// the file (and line:column and field for text-format errors).
+class FileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// True for the binary extensions (.binpb, .pb); text is .txtpb, .textproto,
+/// .pbtxt, .experiment and anything else.
+bool is_binary_path(const std::filesystem::path& path);
+
+/// Parses `path` into `message` (cleared first), by its extension; a text
+/// file that fails to parse as text is reported with file:line:column.
+void read_proto(const std::filesystem::path& path,
+                google::protobuf::Message* message);
+
+/// Writes `message` to `path` atomically: a temporary file in the same folder
+/// is written, flushed to disk and renamed, so a reader never sees half a
+/// file. Refuses to replace an existing file unless `overwrite`.
+void write_proto(const std::filesystem::path& path,
+                 const google::protobuf::Message& message, bool overwrite);
+
+/// Writes `text` to `path` atomically, as write_proto does.
+void write_text_file(const std::filesystem::path& path, const std::string& text,
+                     bool overwrite);
+
+/// Deterministic serialisation (map order fixed) of a message.
+std::string serialize_deterministic(const google::protobuf::Message& message);
+
+}  // namespace bis::host
+
+#endif  // BIS_HOST_IO_PROTO_IO_H_

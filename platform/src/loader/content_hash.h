@@ -1,0 +1,17 @@
+// Content hashes of plugin files, for the provenance of results.
+#ifndef BIS_HOST_LOADER_CONTENT_HASH_H_
+#define BIS_HOST_LOADER_CONTENT_HASH_H_
+
+#include <filesystem>
+#include <string>
+
+namespace bis::host {
+
+/// "sha1:<40 hex digits>" of the file's bytes. Uses Boost's SHA-1 (already a
+/// dependency) rather than adding a crypto library: the hash identifies a
+/// build, it does not authenticate it.
+std::string content_hash(const std::filesystem::path& file);
+
+}  // namespace bis::host
+
+#endif  // BIS_HOST_LOADER_CONTENT_HASH_H_

@@ -1,0 +1,226 @@
+#include "loader/plugin_registry.h"
+
+#include <algorithm>
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <boost/dll/shared_library.hpp>
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <sstream>
+
+#include "loader/content_hash.h"
+#include "loader/nearest_name.h"
+
+namespace bis::host {
+namespace {
+
+std::string describe(const std::filesystem::path& file) {
+  return file.string();
+}
+
+// Smallest table of each kind this host understands (ABI 1.0): a table
+// shorter than that is missing functions the host calls.
+uint32_t minimum_size(bis_kind kind) {
+  switch (kind) {
+    case BIS_KIND_ROBOT:
+      return offsetof(bis_robot_plugin, reference_control) +
+             sizeof(bis_robot_plugin::reference_control);
+    case BIS_KIND_CONTROLLER:
+      return offsetof(bis_controller_plugin, compute_control) +
+             sizeof(bis_controller_plugin::compute_control);
+    case BIS_KIND_AGENT:
+      return offsetof(bis_agent_plugin, act) + sizeof(bis_agent_plugin::act);
+    default:
+      return 0;
+  }
+}
+
+bool valid_name(const char* name) {
+  if (name == nullptr || *name == '\0') return false;
+  for (const char* c = name; *c; ++c) {
+    if (!((*c >= 'a' && *c <= 'z') || (*c >= '0' && *c <= '9') || *c == '_'))
+      return false;
+  }
+  return true;
+}
+
+// Checks that every function pointer of a table is set.
+bool functions_present(const bis_plugin_info& info) {
+  if (!info.create || !info.destroy) return false;
+  const auto* raw = reinterpret_cast<const unsigned char*>(&info);
+  const size_t begin = sizeof(bis_plugin_info);
+  const size_t end = minimum_size(info.kind);
+  for (size_t off = begin; off + sizeof(void*) <= end; off += sizeof(void*)) {
+    void* fn = nullptr;
+    std::memcpy(&fn, raw + off, sizeof(void*));
+    if (fn == nullptr) return false;
+  }
+  return true;
+}
+
+void check_params(const std::filesystem::path& file,
+                  const bis_plugin_info& info) {
+  if (info.param_count > 0 && info.params == nullptr)
+    throw LoadError(describe(file) + ": plugin '" + info.name +
+                    "' declares parameters but gives no table");
+  for (uint32_t i = 0; i < info.param_count; ++i) {
+    const bis_param_decl& p = info.params[i];
+    const std::string where =
+        describe(file) + ": plugin '" + info.name + "' parameter ";
+    if (!valid_name(p.name))
+      throw LoadError(where + std::to_string(i) + " has an invalid name");
+    if (!(p.min_value <= p.default_value && p.default_value <= p.max_value))
+      throw LoadError(where + "'" + p.name +
+                      "' has a default outside [min, max]");
+    if (p.type == BIS_PARAM_CHOICE && p.choices == nullptr)
+      throw LoadError(where + "'" + p.name + "' is a choice without choices");
+    for (uint32_t j = 0; j < i; ++j) {
+      if (std::string_view(p.name) == info.params[j].name)
+        throw LoadError(where + "'" + p.name + "' is declared twice");
+    }
+  }
+}
+
+}  // namespace
+
+std::string_view kind_name(bis_kind kind) {
+  switch (kind) {
+    case BIS_KIND_ROBOT:
+      return "robot";
+    case BIS_KIND_CONTROLLER:
+      return "controller";
+    case BIS_KIND_AGENT:
+      return "agent";
+    default:
+      return "unknown";
+  }
+}
+
+void PluginRegistry::load_directory(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw LoadError(describe(dir) + ": plugin folder not found");
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".so")
+      files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) load_library(f);
+}
+
+void PluginRegistry::load_library(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw LoadError(describe(file) + ": no such plugin file");
+  auto library = std::make_shared<boost::dll::shared_library>();
+  boost::system::error_code dll_ec;
+  library->load(
+      boost::dll::fs::path(file.string()),
+      boost::dll::load_mode::rtld_local | boost::dll::load_mode::rtld_now,
+      dll_ec);
+  if (dll_ec)
+    throw LoadError(describe(file) +
+                    ": cannot load library: " + dll_ec.message());
+  if (!library->has(BIS_ENTRY_SYMBOL))
+    throw LoadError(describe(file) + ": missing entry symbol '" +
+                    BIS_ENTRY_SYMBOL + "' (not a bis plugin library?)");
+  auto entry = library->get<const bis_library*()>(BIS_ENTRY_SYMBOL);
+  const bis_library* lib = entry();
+  if (lib == nullptr)
+    throw LoadError(describe(file) + ": entry function returned no table");
+  if (lib->abi_major != BIS_ABI_MAJOR) {
+    std::ostringstream msg;
+    msg << describe(file) << ": built for plugin ABI " << lib->abi_major << "."
+        << lib->abi_minor << ", this host speaks ABI " << BIS_ABI_MAJOR << "."
+        << BIS_ABI_MINOR;
+    throw LoadError(msg.str());
+  }
+  if (lib->struct_size < sizeof(bis_library) || lib->plugins == nullptr)
+    throw LoadError(describe(file) + ": library table too small (" +
+                    std::to_string(lib->struct_size) + " bytes, expected >= " +
+                    std::to_string(sizeof(bis_library)) + ")");
+  const std::string hash = content_hash(file);
+  std::vector<Plugin> loaded;
+  for (uint32_t i = 0; i < lib->plugin_count; ++i) {
+    const bis_plugin_info* info = lib->plugins[i];
+    if (info == nullptr)
+      throw LoadError(describe(file) + ": plugin " + std::to_string(i) +
+                      " has no table");
+    if (!valid_name(info->name))
+      throw LoadError(describe(file) + ": plugin " + std::to_string(i) +
+                      " has an invalid name (expected [a-z0-9_]+)");
+    const std::string who = describe(file) + ": plugin '" + info->name + "'";
+    if (info->abi_major != BIS_ABI_MAJOR) {
+      std::ostringstream msg;
+      msg << who << " built for plugin ABI " << info->abi_major << "."
+          << info->abi_minor << ", this host speaks ABI " << BIS_ABI_MAJOR
+          << "." << BIS_ABI_MINOR;
+      throw LoadError(msg.str());
+    }
+    const uint32_t need = minimum_size(info->kind);
+    if (need == 0)
+      throw LoadError(who + " has unknown kind " + std::to_string(info->kind));
+    if (info->struct_size < need)
+      throw LoadError(who + " table too small (" +
+                      std::to_string(info->struct_size) +
+                      " bytes, expected >= " + std::to_string(need) +
+                      " for a " + std::string(kind_name(info->kind)) + ")");
+    if (!functions_present(*info))
+      throw LoadError(who + " table has a null function pointer");
+    check_params(file, *info);
+    auto clash = [&](const Plugin& p) { return p.name() == info->name; };
+    if (std::any_of(plugins_.begin(), plugins_.end(), clash) ||
+        std::any_of(loaded.begin(), loaded.end(), clash)) {
+      const Plugin* first = find(info->name);
+      throw LoadError(who + " duplicates the name of a plugin already loaded" +
+                      (first ? " from " + describe(first->path) : ""));
+    }
+    loaded.push_back(
+        Plugin{info, library, std::filesystem::absolute(file), hash});
+  }
+  plugins_.insert(plugins_.end(), loaded.begin(), loaded.end());
+}
+
+const Plugin* PluginRegistry::find(std::string_view name) const {
+  for (const auto& p : plugins_) {
+    if (p.name() == name) return &p;
+  }
+  return nullptr;
+}
+
+const Plugin& PluginRegistry::get(std::string_view name, bis_kind kind) const {
+  const Plugin* p = find(name);
+  if (p != nullptr && p->kind() == kind) return *p;
+  std::vector<std::string> names;
+  for (const auto& q : plugins_) {
+    if (q.kind() == kind) names.emplace_back(q.name());
+  }
+  std::string msg = "unknown " + std::string(kind_name(kind)) + " plugin '" +
+                    std::string(name) + "'";
+  if (p != nullptr)
+    msg += " ('" + std::string(name) + "' is a " +
+           std::string(kind_name(p->kind())) + ")";
+  const std::string near = nearest_name(name, names);
+  if (!near.empty()) msg += "; did you mean '" + near + "'?";
+  throw LoadError(msg);
+}
+
+std::filesystem::path bundled_plugin_dir() {
+  const auto exe = boost::dll::program_location();
+  return std::filesystem::path(exe.parent_path().string()) / ".." / "lib" /
+         "bis" / "plugins";
+}
+
+PluginRegistry load_plugins(const std::string& extra) {
+  PluginRegistry registry;
+  registry.load_directory(bundled_plugin_dir().lexically_normal());
+  std::stringstream list(extra);
+  std::string item;
+  while (std::getline(list, item, ',')) {
+    if (!item.empty()) registry.load_library(item);
+  }
+  return registry;
+}
+
+}  // namespace bis::host

@@ -1,0 +1,75 @@
+// Loading plugin libraries and finding plugins by name.
+#ifndef BIS_HOST_LOADER_PLUGIN_REGISTRY_H_
+#define BIS_HOST_LOADER_PLUGIN_REGISTRY_H_
+
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "bis/plugin_abi.h"
+
+namespace boost::dll {
+class shared_library;
+}
+
+namespace bis::host {
+
+/// A library or plugin that cannot be used; what() is one line naming the
+/// file and the reason.
+class LoadError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// One plugin of a loaded library. Copies share the library, which stays
+/// loaded while any copy (or any instance made from it) lives.
+struct Plugin {
+  const bis_plugin_info* info = nullptr;
+  std::shared_ptr<boost::dll::shared_library> library;
+  std::filesystem::path path;
+  std::string content_hash;  // "sha1:<hex>" of the library file
+
+  std::string_view name() const { return info->name; }
+  bis_kind kind() const { return info->kind; }
+  template <class Table>
+  const Table& table() const {
+    return *reinterpret_cast<const Table*>(info);
+  }
+};
+
+/// Human-readable name of a plugin kind ("robot", "controller", "agent").
+std::string_view kind_name(bis_kind kind);
+
+/// The plugins the host can use, from the bundled folder and the files named
+/// by the user. Loading validates every table before anything is used.
+class PluginRegistry {
+ public:
+  /// Loads every library (*.so) in `dir`, in name order.
+  void load_directory(const std::filesystem::path& dir);
+  /// Loads one library and validates it; throws LoadError naming the file.
+  void load_library(const std::filesystem::path& file);
+  /// The plugin called `name`, or nullptr.
+  const Plugin* find(std::string_view name) const;
+  /// The plugin called `name` of `kind`; throws LoadError suggesting the
+  /// nearest known name of that kind when there is none.
+  const Plugin& get(std::string_view name, bis_kind kind) const;
+  const std::vector<Plugin>& plugins() const { return plugins_; }
+
+ private:
+  std::vector<Plugin> plugins_;
+};
+
+/// The folder of bundled plugins: <dir of the running
+/// binary>/../lib/bis/plugins.
+std::filesystem::path bundled_plugin_dir();
+
+/// Loads the bundled plugins and then each of `extra` (comma-separated
+/// paths), as the `bis` command does.
+PluginRegistry load_plugins(const std::string& extra);
+
+}  // namespace bis::host
+
+#endif  // BIS_HOST_LOADER_PLUGIN_REGISTRY_H_

@@ -1,0 +1,33 @@
+// Where a result came from: platform build, plugins, host, time.
+#ifndef BIS_HOST_RESULTS_PROVENANCE_H_
+#define BIS_HOST_RESULTS_PROVENANCE_H_
+
+#include <string>
+#include <vector>
+
+#include "bis/result.pb.h"
+#include "loader/plugin_registry.h"
+
+namespace bis::host {
+
+/// The platform's version string, e.g. "0.1.0".
+std::string platform_version();
+
+/// Fills the provenance block: build facts, the given plugins (name,
+/// version, kind, library path and content hash), host, start time, jobs
+/// and the command line.
+void fill_provenance(bis::v1::Provenance* out,
+                     const std::vector<const Plugin*>& plugins, int jobs,
+                     const std::string& command, double wall_seconds);
+
+/// The distinct plugins a result used, in first-use order.
+std::vector<const Plugin*> plugins_used(const PluginRegistry& registry,
+                                        const bis::v1::ResultFile& result);
+
+/// The provenance and timing blocks removed: what `bis diff` compares and
+/// what determinism guarantees are about.
+bis::v1::ResultFile deterministic_content(const bis::v1::ResultFile& result);
+
+}  // namespace bis::host
+
+#endif  // BIS_HOST_RESULTS_PROVENANCE_H_

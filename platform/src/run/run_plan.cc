@@ -1,0 +1,135 @@
+#include "run/run_plan.h"
+
+#include <atomic>
+#include <mutex>
+#include <thread>
+
+#include "sim/random_stream.h"
+
+namespace bis::host {
+namespace {
+
+void copy_params(const ParamSet& params,
+                 google::protobuf::RepeatedPtrField<bis::v1::ParamValue>* out) {
+  for (const auto& e : params.entries()) {
+    auto* p = out->Add();
+    p->set_name(e.name);
+    p->set_value(e.value);
+    p->set_choice(e.choice);
+  }
+}
+
+}  // namespace
+
+std::string configuration_id(const ConfigSpec& c) {
+  std::string id(c.robot->name());
+  if (c.robot_params.size() > 0) id += "{" + c.robot_params.to_string() + "}";
+  id += "/";
+  id += c.label.empty() ? std::string(c.controller->name()) : c.label;
+  if (c.controller_params.size() > 0)
+    id += "{" + c.controller_params.to_string() + "}";
+  return id;
+}
+
+void compute_aggregates(bis::v1::ResultFile* result) {
+  result->clear_aggregates();
+  const auto* desc = bis::v1::Metrics::descriptor();
+  const auto* refl = bis::v1::Metrics::GetReflection();
+  const int n = result->configurations_size();
+  std::vector<bis::v1::Aggregate> aggs(n);
+  std::vector<std::vector<double>> sums(
+      n, std::vector<double>(desc->field_count()));
+  for (const auto& ep : result->episodes()) {
+    auto& agg = aggs.at(ep.configuration());
+    if (ep.status() != bis::v1::Episode::OK) {
+      agg.set_failed(agg.failed() + 1);
+      continue;
+    }
+    agg.set_episodes(agg.episodes() + 1);
+    for (int f = 0; f < desc->field_count(); ++f)
+      sums[ep.configuration()][f] +=
+          refl->GetDouble(ep.metrics(), desc->field(f));
+  }
+  for (int c = 0; c < n; ++c) {
+    auto* out = result->add_aggregates();
+    *out = aggs[c];
+    out->set_configuration(c);
+    auto* mean = out->mutable_mean();
+    // Summing in episode order keeps the means bit-identical across runs.
+    const double count = aggs[c].episodes();
+    for (int f = 0; f < desc->field_count(); ++f)
+      refl->SetDouble(mean, desc->field(f),
+                      count > 0 ? sums[c][f] / count : 0.0);
+  }
+}
+
+bis::v1::ResultFile execute(const RunPlan& plan, int jobs,
+                            const ProgressFn& progress) {
+  bis::v1::ResultFile result;
+  result.set_schema_version(1);
+  result.set_experiment(plan.experiment);
+  *result.mutable_options() = plan.options_message;
+  for (const auto& s : plan.scenarios) result.add_scenarios(s.scenario.name());
+  std::vector<std::string> ids;
+  for (const auto& c : plan.configs) {
+    auto* cfg = result.add_configurations();
+    ids.push_back(configuration_id(c));
+    cfg->set_id(ids.back());
+    cfg->set_robot(std::string(c.robot->name()));
+    copy_params(c.robot_params, cfg->mutable_robot_params());
+    cfg->set_controller(std::string(c.controller->name()));
+    cfg->set_controller_label(
+        c.label.empty() ? std::string(c.controller->name()) : c.label);
+    copy_params(c.controller_params, cfg->mutable_controller_params());
+  }
+  const size_t n_scen = plan.scenarios.size();
+  const size_t total = plan.configs.size() * n_scen;
+  std::vector<bis::v1::Episode> episodes(total);
+  std::atomic<size_t> next{0}, done{0};
+  std::mutex progress_mutex;
+  auto worker = [&] {
+    for (;;) {
+      const size_t k = next.fetch_add(1);
+      if (k >= total) return;
+      const size_t c = k / n_scen, s = k % n_scen;
+      const ConfigSpec& cfg = plan.configs[c];
+      EpisodeRequest req;
+      req.scenario = &plan.scenarios[s].scenario;
+      req.robot = cfg.robot;
+      req.robot_params = cfg.robot_params;
+      req.controller = cfg.controller;
+      req.controller_params = cfg.controller_params;
+      req.human = plan.human;
+      req.options = plan.options;
+      req.seed = episode_seed(req.scenario->seed(), ids[c]);
+      episodes[k] = run_episode(req);
+      episodes[k].set_configuration(static_cast<uint32_t>(c));
+      const size_t d = done.fetch_add(1) + 1;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        progress(d, total);
+      }
+    }
+  };
+  const int threads = std::max(1, std::min<int>(jobs, static_cast<int>(total)));
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  for (auto& e : episodes) *result.add_episodes() = std::move(e);
+  compute_aggregates(&result);
+  return result;
+}
+
+HumanAgent default_human(const PluginRegistry& registry) {
+  HumanAgent h;
+  h.planar_model = &registry.get("ball2d", BIS_KIND_ROBOT);
+  h.spatial_model = &registry.get("ball3d", BIS_KIND_ROBOT);
+  h.policy = &registry.get("heuristic_human", BIS_KIND_AGENT);
+  h.controller = &registry.get("ssa", BIS_KIND_CONTROLLER);
+  h.controller_params = resolve_params(
+      *h.controller, {{"d_min", "1"}, {"k", "1"}}, "interactive human");
+  return h;
+}
+
+}  // namespace bis::host

@@ -1,0 +1,176 @@
+#include "sim/agent.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bis::host {
+
+GoalTracker::GoalTracker(
+    const google::protobuf::RepeatedPtrField<bis::v1::Goal>* goals, bool planar)
+    : goals_(goals), planar_(planar) {
+  load();
+}
+
+void GoalTracker::load() {
+  if (goals_ == nullptr || goals_->empty()) return;
+  const auto& g = goals_->Get(index_);
+  position_ = Vec3(g.position().x(), g.position().y(),
+                   planar_ ? 0.0 : g.position().z());
+  velocity_ = Vec3(g.velocity().x(), g.velocity().y(),
+                   planar_ ? 0.0 : g.velocity().z());
+}
+
+bool GoalTracker::advance(const Vec3& position, const Vec3& velocity,
+                          double distance, double speed) {
+  if (goals_ == nullptr || goals_->empty()) return false;
+  if ((position - position_).norm() < distance &&
+      (velocity - velocity_).norm() < speed) {
+    index_ = (index_ + 1) % goals_->size();
+    load();
+    return true;
+  }
+  return false;
+}
+
+namespace {
+
+ClosestPointQuery make_query(RobotModel& model, const VecN& x,
+                             std::vector<bis_body>* bodies,
+                             std::vector<bis_segment>* poses) {
+  const auto n = model.description().body_count;
+  bodies->resize(n);
+  poses->resize(n);
+  model.bodies(bodies->data());
+  model.body_poses(x.data(), poses->data());
+  return ClosestPointQuery(*bodies, *poses, 0.0);
+}
+
+VecN initial_state(RobotModel& model) {
+  VecN x(model.state_dim());
+  model.initial_state(x.data());
+  return x;
+}
+
+}  // namespace
+
+SimAgent::SimAgent(const Plugin& plugin, const ParamSet& params, double dt)
+    : model_(plugin, params),
+      dt_(dt),
+      nx_(model_.state_dim()),
+      nu_(model_.control_dim()),
+      angular_(model_.description().angular_states),
+      x_(initial_state(model_)),
+      query_(make_query(model_, x_, &bodies_, &poses_)) {
+  if (nx_ > bis::kMaxDim || nu_ > bis::kMaxDim)
+    throw PluginCallError("robot '" + std::string(plugin.name()) +
+                          "' has more than " + std::to_string(bis::kMaxDim) +
+                          " states or controls");
+  x_min_.resize(nx_);
+  x_max_.resize(nx_);
+  u_min_.resize(nu_);
+  u_max_.resize(nu_);
+  model_.limits(x_min_.data(), x_max_.data(), u_min_.data(), u_max_.data());
+  u_last_ = VecN::Zero(nu_);
+  measurement_ = x_;
+  f_.resize(nx_);
+  g_.resize(nx_, nu_);
+  jac_.resize(nx_, nx_);
+}
+
+void SimAgent::clip_state(VecN* x) const {
+  *x = x->cwiseMax(x_min_).cwiseMin(x_max_);
+}
+
+VecN SimAgent::clip_control(const VecN& u) const {
+  return u.cwiseMax(u_min_).cwiseMin(u_max_);
+}
+
+void SimAgent::dynamics(const VecN& x, VecN* f, MatN* g) {
+  f->resize(nx_);
+  g->resize(nx_, nu_);
+  model_.dynamics(x.data(), f->data(), g->data());
+}
+
+void SimAgent::rk4(VecN* x, const VecN& u) {
+  auto deriv = [&](const VecN& s, VecN* out) {
+    model_.dynamics(s.data(), f_.data(), g_.data());
+    *out = f_ + g_ * u;
+  };
+  deriv(*x, &k1_);
+  tmp_ = *x + 0.5 * dt_ * k1_;
+  deriv(tmp_, &k2_);
+  tmp_ = *x + 0.5 * dt_ * k2_;
+  deriv(tmp_, &k3_);
+  tmp_ = *x + dt_ * k3_;
+  deriv(tmp_, &k4_);
+  *x += (dt_ / 6.0) * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
+}
+
+void SimAgent::measure(RandomStream& rng, double measurement_sigma,
+                       double control_sigma) {
+  measurement_ = x_;
+  for (int i = 0; i < nx_; ++i)
+    measurement_[i] += rng.normal(measurement_sigma);
+  if (!filter_ready_) {
+    filter_.reset(measurement_, measurement_sigma, control_sigma, angular_);
+    filter_ready_ = true;
+  } else {
+    // Predict from the last estimate with the last commanded control.
+    VecN predicted = filter_.mean();
+    model_.dynamics_jacobian(predicted.data(), u_last_.data(), jac_.data());
+    model_.dynamics(predicted.data(), f_.data(), g_.data());
+    discretize(jac_, g_, dt_, &a_, &b_);
+    rk4(&predicted, u_last_);
+    filter_.predict(predicted, a_, b_);
+    filter_.update(measurement_);
+  }
+  VecN& est = filter_.mutable_mean();
+  clip_state(&est);
+  for (int i = 0; i < nx_; ++i) {
+    if ((angular_ >> i) & 1u) est[i] = wrap_angle(est[i]);
+  }
+}
+
+void SimAgent::apply(const VecN& u, RandomStream& rng, double control_sigma) {
+  u_last_ = u;
+  VecN noisy = u;
+  for (int i = 0; i < nu_; ++i) noisy[i] += rng.normal(control_sigma);
+  rk4(&x_, noisy);
+  clip_state(&x_);
+  model_.project_state(x_.data());
+}
+
+void SimAgent::measure_pair(const VecN& x, const Vec3& center,
+                            const Vec3& velocity, const Vec3& acceleration,
+                            PairRecord* out) {
+  model_.body_poses(x.data(), poses_.data());
+  const ClosestPoints cp = query_.query(poses_.data(), center);
+  bis_obstacle_pair& p = out->pair;
+  double point_velocity[3];
+  model_.point_jacobian(x.data(), cp.body, cp.robot.data(), point_velocity,
+                        out->jacobian.data());
+  const Vec3 v_r(point_velocity);
+  const Vec3 rel = cp.robot - cp.obstacle;
+  const double norm = std::max(rel.norm(), 1e-12);
+  p.distance = cp.distance;
+  p.distance_rate = rel.dot(v_r - velocity) / norm;
+  for (int i = 0; i < 3; ++i) {
+    p.robot_point[i] = cp.robot[i];
+    p.robot_point_velocity[i] = v_r[i];
+    p.obstacle_point[i] = cp.obstacle[i];
+    p.obstacle_point_velocity[i] = velocity[i];
+    p.obstacle_point_acceleration[i] = acceleration[i];
+    out->obstacle_state[i] = center[i];
+    out->obstacle_state[3 + i] = velocity[i];
+  }
+  p.body = cp.body;
+  p.jacobian = out->jacobian.data();
+  p.obstacle_state = out->obstacle_state.data();
+  p.obstacle_state_dim = 6;
+}
+
+void SimAgent::end_effector(const VecN& x, Vec3* position, Vec3* velocity) {
+  model_.end_effector(x.data(), position->data(), velocity->data());
+}
+
+}  // namespace bis::host

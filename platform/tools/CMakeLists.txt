@@ -1,0 +1,10 @@
+# The `bis` command, one file per subcommand.
+add_executable(bis
+  main.cc commands.cc common_flags.cc summary.cc
+  cmd_generate.cc cmd_plugins.cc cmd_run.cc)
+target_link_libraries(bis PRIVATE bis_host gflags)
+target_include_directories(bis PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(bis PRIVATE BIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+install(TARGETS bis RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bis/scenarios OPTIONAL)

@@ -1,0 +1,82 @@
+// bis generate: a scenario set with the original benchmark's distribution.
+#include <gflags/gflags.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "command.h"
+#include "io/proto_io.h"
+#include "loader/plugin_registry.h"
+#include "scenario/generator.h"
+#include "summary.h"
+
+DECLARE_string(plugins);
+DEFINE_uint32(count, 40, "Number of scenarios");
+DEFINE_double(seconds, 30, "Length of each scenario in seconds");
+DEFINE_double(fps, 20, "Frames per second");
+DEFINE_uint64(seed, 1, "Seed of the set (each scenario derives its own)");
+DECLARE_string(out);
+DECLARE_string(format);
+
+namespace bis::tools {
+
+int run_generate(const std::vector<std::string>& args) {
+  const std::string out = FLAGS_out;
+  if (FLAGS_format.empty()) FLAGS_format = "binary";
+  if (!args.empty()) {
+    std::fprintf(stderr, "bis generate: unexpected argument '%s'\n",
+                 args[0].c_str());
+    return kExitUsage;
+  }
+  if (out.empty()) {
+    std::fprintf(stderr, "bis generate: --out: expected an output folder\n");
+    return kExitUsage;
+  }
+  if (FLAGS_count == 0 || !(FLAGS_seconds > 0) || !(FLAGS_fps > 0)) {
+    std::fprintf(stderr,
+                 "bis generate: --count, --seconds and --fps must be > 0\n");
+    return kExitUsage;
+  }
+  const char* ext;
+  if (FLAGS_format == "binary") {
+    ext = ".binpb";
+  } else if (FLAGS_format == "text") {
+    ext = ".txtpb";
+  } else {
+    std::fprintf(stderr, "bis generate: --format: expected binary or text\n");
+    return kExitUsage;
+  }
+  try {
+    const auto registry = host::load_plugins(FLAGS_plugins);
+    host::GeneratorOptions o;
+    o.count = FLAGS_count;
+    o.seconds = FLAGS_seconds;
+    o.fps = FLAGS_fps;
+    o.seed = FLAGS_seed;
+    Progress progress("generate");
+    std::vector<bis::v1::Scenario> scenarios;
+    for (uint32_t i = 0; i < o.count; ++i) {
+      scenarios.push_back(host::generate_scenario(registry, o, i));
+      progress.update(i + 1, o.count);
+    }
+    progress.finish();
+    // Check every target first, so a refusal writes nothing.
+    for (const auto& s : scenarios) {
+      const auto path = std::filesystem::path(out) / (s.name() + ext);
+      if (std::filesystem::exists(path))
+        throw host::FileError(path.string() +
+                              ": already exists (remove the folder first)");
+    }
+    for (const auto& s : scenarios)
+      host::write_proto(std::filesystem::path(out) / (s.name() + ext), s,
+                        false);
+    std::printf("wrote %u scenarios of %u frames to %s\n", o.count,
+                scenarios.front().frame_count(), out.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bis generate: %s\n", e.what());
+    return kExitUsage;
+  }
+  return kExitOk;
+}
+
+}  // namespace bis::tools

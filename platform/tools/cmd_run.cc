@@ -1,0 +1,106 @@
+// bis run: one robot model, one controller, a scenario (set) -> a result.
+#include <gflags/gflags.h>
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "command.h"
+#include "io/proto_io.h"
+#include "loader/params.h"
+#include "loader/plugin_registry.h"
+#include "results/provenance.h"
+#include "run/run_plan.h"
+#include "run_options.h"
+#include "summary.h"
+
+DECLARE_string(plugins);
+DEFINE_string(scenario, "",
+              "Scenario file or folder (default: the bundled smoke set)");
+DEFINE_string(robot, "ball3d", "Robot model plugin");
+DEFINE_string(controller, "none", "Controller plugin");
+DEFINE_bool(trace, false,
+            "Record per-frame traces (states, u0, u, d, d_dot, phi, alpha, "
+            "beta, mu, gamma, I_A, I_B)");
+DECLARE_string(out);
+DECLARE_bool(force);
+DECLARE_int32(jobs);
+DEFINE_string(estimation, "kalman",
+              "What controllers see: kalman (estimates, the paper) or "
+              "ground_truth (the original benchmark)");
+DEFINE_string(safety_score, "bis",
+              "Safety score: bis (approaching frames) or paper");
+DEFINE_string(human, "passive",
+              "Human: passive (replays its recording) or interactive");
+
+namespace bis::tools {
+
+int run_run(const std::vector<std::string>& raw_args) {
+  std::vector<std::string> args = raw_args;
+  const auto params = take_repeated_flag(&args, "param");
+  const auto robot_params = take_repeated_flag(&args, "robot_param");
+  if (!args.empty()) {
+    std::fprintf(stderr, "bis run: unexpected argument '%s'\n",
+                 args[0].c_str());
+    return kExitUsage;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  if (FLAGS_out.empty()) FLAGS_out = "run.binpb";
+  try {
+    auto registry = host::load_plugins(FLAGS_plugins);
+    host::RunPlan plan;
+    plan.options_message =
+        parse_run_options(FLAGS_estimation, FLAGS_safety_score, FLAGS_human);
+    plan.options_message.set_trace(FLAGS_trace);
+    plan.options = host::episode_options(plan.options_message);
+    host::ConfigSpec config;
+    config.robot = &registry.get(FLAGS_robot, BIS_KIND_ROBOT);
+    config.controller = &registry.get(FLAGS_controller, BIS_KIND_CONTROLLER);
+    std::vector<std::pair<std::string, std::string>> given;
+    for (const auto& p : params)
+      given.push_back(host::split_assignment(p, "--param"));
+    config.controller_params =
+        host::resolve_params(*config.controller, given, "--param");
+    given.clear();
+    for (const auto& p : robot_params)
+      given.push_back(host::split_assignment(p, "--robot_param"));
+    config.robot_params =
+        host::resolve_params(*config.robot, given, "--robot_param");
+    plan.configs.push_back(config);
+    if (plan.options.interactive) plan.human = host::default_human(registry);
+    const std::string scen = FLAGS_scenario.empty()
+                                 ? bundled_scenarios_dir() + "/smoke"
+                                 : FLAGS_scenario;
+    plan.scenarios = host::load_scenarios(scen, !plan.options.interactive);
+    plan.experiment = "run";
+    std::error_code ec;
+    if (!FLAGS_force && std::filesystem::exists(FLAGS_out, ec))
+      throw host::FileError(FLAGS_out +
+                            ": already exists (pass --force to replace it)");
+    const int jobs = FLAGS_jobs > 0
+                         ? FLAGS_jobs
+                         : static_cast<int>(std::max(
+                               1u, std::thread::hardware_concurrency()));
+    Progress progress("run");
+    auto result = host::execute(
+        plan, jobs, [&](size_t d, size_t n) { progress.update(d, n); });
+    progress.finish();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+            .count();
+    host::fill_provenance(result.mutable_provenance(),
+                          host::plugins_used(registry, result), jobs,
+                          command_line(), wall);
+    host::write_proto(FLAGS_out, result, FLAGS_force);
+    print_summary(result, stdout);
+    std::printf("%zu episodes in %.2f s; result written to %s\n",
+                static_cast<size_t>(result.episodes_size()), wall,
+                FLAGS_out.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bis run: %s\n", e.what());
+    return kExitUsage;
+  }
+  return kExitOk;
+}
+
+}  // namespace bis::tools

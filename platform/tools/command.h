@@ -1,0 +1,46 @@
+// The `bis` command's subcommands and what they share.
+#ifndef BIS_TOOLS_COMMAND_H_
+#define BIS_TOOLS_COMMAND_H_
+
+#include <string>
+#include <vector>
+
+namespace bis::tools {
+
+/// A subcommand: `bis <name> [flags]`. Its flags are defined in `source`
+/// (a file of this folder), which is how --help finds them.
+struct Command {
+  const char* name;
+  const char* summary;
+  const char* usage;
+  const char* source;
+  const char* shared_flags;  // comma-separated flags of common_flags.cc
+  int (*run)(const std::vector<std::string>& args);
+};
+
+/// All subcommands, in the order `bis --help` lists them.
+const std::vector<Command>& commands();
+
+int run_plugins(const std::vector<std::string>& args);
+int run_run(const std::vector<std::string>& args);
+int run_generate(const std::vector<std::string>& args);
+
+/// Exit codes: 0 success, 1 a run that completed with a negative finding
+/// (e.g. differences), 2 bad input or usage.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitUsage = 2;
+
+/// The command line as typed, for provenance.
+std::string command_line();
+
+/// The folder of the bundled scenario sets and experiments.
+std::string bundled_scenarios_dir();
+
+/// Values of a repeatable flag (e.g. --param a=1 --param b=2 or
+/// --param=a=1,b=2), extracted from the arguments before gflags sees them.
+std::vector<std::string> take_repeated_flag(std::vector<std::string>* args,
+                                            const std::string& name);
+
+}  // namespace bis::tools
+
+#endif  // BIS_TOOLS_COMMAND_H_

@@ -1,0 +1,21 @@
+#include "command.h"
+
+namespace bis::tools {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> list = {
+      {"plugins", "list the loaded plugins with their parameters",
+       "bis plugins [--format=text|json] [--plugins=lib.so,...]",
+       "tools/cmd_plugins.cc", "plugins,format", &run_plugins},
+      {"run", "run one robot model with one controller on scenarios",
+       "bis run --scenario=FILE|DIR --robot=NAME --controller=NAME "
+       "[--param name=value ...] [--trace] [--out=FILE]",
+       "tools/cmd_run.cc", "plugins,out,force,jobs", &run_run},
+      {"generate", "generate a scenario set (goals and the human's motion)",
+       "bis generate --count=N --seconds=S --fps=F --seed=K --out=DIR",
+       "tools/cmd_generate.cc", "plugins,out,format", &run_generate},
+  };
+  return list;
+}
+
+}  // namespace bis::tools

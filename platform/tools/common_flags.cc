@@ -1,0 +1,13 @@
+// Flags that several subcommands share (gflags' flags are global, so each
+// is defined once here; Command::shared_flags says who accepts which).
+#include <gflags/gflags.h>
+
+DEFINE_string(plugins, "",
+              "Comma-separated plugin libraries to load besides the bundled "
+              "ones");
+DEFINE_string(format, "",
+              "Output format (plugins: text|json; generate: binary|text; "
+              "export: csv|json)");
+DEFINE_string(out, "", "Output file or folder");
+DEFINE_bool(force, false, "Replace an existing output");
+DEFINE_int32(jobs, 0, "Worker threads (0: one per core)");
