@@ -1,1 +1,2 @@
 # Each subfolder is one plugin library.
+add_subdirectory(heuristic_human)

@@ -1,0 +1,1 @@
+bis_bundled_plugin(bis_robot_scara SOURCES plugin.cc)
