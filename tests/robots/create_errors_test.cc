@@ -2,6 +2,8 @@
 // message that names the problem, and never lets an exception escape.
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <ostream>
 #include <string>
 
 #include "agents/heuristic_human/heuristic_human.hpp"
@@ -17,6 +19,7 @@ struct BadParamsCase {
   ParamList params;
   std::string message;  // expected substring
 };
+void PrintTo(const BadParamsCase& c, std::ostream* os) { *os << c.label; }
 
 class CreateRejects : public ::testing::TestWithParam<BadParamsCase> {};
 
@@ -75,24 +78,43 @@ INSTANTIATE_TEST_SUITE_P(
                       "near_distance exceeds far_distance"}),
     [](const auto& info) { return info.param.label; });
 
-TEST(CreateAccepts, DefaultsAndGivenValues) {
-  for (const ModelCase& c : all_model_cases()) {
-    const CreateResult result = create_through_abi(*c.info, c.params);
-    EXPECT_EQ(result.status, BIS_STATUS_OK)
-        << c.label << ": " << result.message;
-    if (result.status == BIS_STATUS_OK) c.info->destroy(result.instance);
-  }
-}
+struct CreateAcceptsCase {
+  std::string label;
+  std::function<void()> check;
+};
+void PrintTo(const CreateAcceptsCase& c, std::ostream* os) { *os << c.label; }
 
-TEST(CreateAccepts, GivenValuesTakeEffect) {
-  RobotInstance robot(plugin_named("scara"), {{"base_x", 1.0},
-                                              {"base_y", 2.0},
-                                              {"link1_length", 3.0},
-                                              {"link2_length", 2.0},
-                                              {"initial_theta1", 0.0}});
-  EXPECT_EQ(robot.end_effector(robot.initial_state()).first,
-            Eigen::Vector3d(6, 2, 0));
-}
+class CreateAccepts : public ::testing::TestWithParam<CreateAcceptsCase> {};
+
+TEST_P(CreateAccepts, Hold) { GetParam().check(); }
+
+INSTANTIATE_TEST_SUITE_P(
+    robots, CreateAccepts,
+    ::testing::Values(
+        CreateAcceptsCase{"DefaultsAndGivenValues",
+                          [] {
+                            for (const ModelCase& c : all_model_cases()) {
+                              const CreateResult result =
+                                  create_through_abi(*c.info, c.params);
+                              EXPECT_EQ(result.status, BIS_STATUS_OK)
+                                  << c.label << ": " << result.message;
+                              if (result.status == BIS_STATUS_OK)
+                                c.info->destroy(result.instance);
+                            }
+                          }},
+        CreateAcceptsCase{"GivenValuesTakeEffect",
+                          [] {
+                            RobotInstance robot(plugin_named("scara"),
+                                                {{"base_x", 1.0},
+                                                 {"base_y", 2.0},
+                                                 {"link1_length", 3.0},
+                                                 {"link2_length", 2.0},
+                                                 {"initial_theta1", 0.0}});
+                            EXPECT_EQ(
+                                robot.end_effector(robot.initial_state()).first,
+                                Eigen::Vector3d(6, 2, 0));
+                          }}),
+    [](const auto& info) { return info.param.label; });
 
 }  // namespace
 }  // namespace bis::test

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <ostream>
 #include <string>
 
 #include "bis/plugin.hpp"
@@ -19,6 +20,7 @@ struct HumanCase {
   Eigen::Vector3d position, velocity, goal_position, goal_velocity, normals;
   Eigen::Vector3d expected;
 };
+void PrintTo(const HumanCase& c, std::ostream* os) { *os << c.label; }
 
 class HeuristicHuman : public ::testing::TestWithParam<HumanCase> {
  protected:

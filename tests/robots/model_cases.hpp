@@ -3,6 +3,7 @@
 #ifndef BIS_TESTS_ROBOTS_MODEL_CASES_HPP_
 #define BIS_TESTS_ROBOTS_MODEL_CASES_HPP_
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct ModelCase {
   // Arms keep a link-1 material point this far from the base (0: no rule).
   double min_base_offset = 0.0;
 };
+
+// Names the case in gtest output instead of dumping its bytes.
+inline void PrintTo(const ModelCase& c, std::ostream* os) { *os << c.label; }
 
 inline const bis_plugin_info* plugin_named(const std::string& name) {
   if (name == "ball2d") return robot_plugin<robots::Ball2d>();

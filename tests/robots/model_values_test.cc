@@ -5,7 +5,9 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <functional>
 #include <numbers>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -52,6 +54,7 @@ struct GeometryCase {
   int shape;
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> poses;
 };
+void PrintTo(const GeometryCase& c, std::ostream* os) { *os << c.label; }
 
 class InitialGeometry : public ::testing::TestWithParam<GeometryCase> {};
 
@@ -151,6 +154,7 @@ struct LimitsCase {
   std::string model;
   Limits expected;
 };
+void PrintTo(const LimitsCase& c, std::ostream* os) { *os << c.label; }
 
 class BoxLimits : public ::testing::TestWithParam<LimitsCase> {};
 
@@ -208,6 +212,7 @@ struct ReferenceCase {
   Eigen::VectorXd expected;
   double tolerance;
 };
+void PrintTo(const ReferenceCase& c, std::ostream* os) { *os << c.label; }
 
 class ReferenceControl : public ::testing::TestWithParam<ReferenceCase> {};
 
@@ -345,6 +350,7 @@ struct ProjectionCase {
   Eigen::VectorXd expected;
   double tolerance;
 };
+void PrintTo(const ProjectionCase& c, std::ostream* os) { *os << c.label; }
 
 class ProjectState : public ::testing::TestWithParam<ProjectionCase> {};
 
@@ -404,69 +410,100 @@ INSTANTIATE_TEST_SUITE_P(
 
 // ---------------------------------------------------- point Jacobian values
 
-TEST(PointJacobianValues, UnicycleVelocityRowsFollowSpeedAndHeading) {
-  RobotInstance robot(plugin_named("unicycle"), {});
-  // v = 2 heading +y: c_r_dot = (0, 2, 0); d/dv = (0, 1), d/dtheta = (-2, 0).
-  const PointJacobian pj =
-      robot.point_jacobian(vec({1, 2, 2, kPi / 2}), 0, {1, 2, 0});
-  EXPECT_TRUE(near(pj.velocity, Eigen::Vector3d(0, 2, 0), 1e-15));
-  Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(6, 4);
-  expected(0, 0) = expected(1, 1) = 1;
-  expected(3, 3) = -2;
-  expected(4, 2) = 1;
-  EXPECT_TRUE(near(pj.jacobian, expected, 1e-15));
+// Spot values of h' at hand-computed states.
+struct PointJacobianValuesCase {
+  std::string label;
+  std::function<void()> check;
+};
+void PrintTo(const PointJacobianValuesCase& c, std::ostream* os) {
+  *os << c.label;
 }
 
-TEST(PointJacobianValues, BallIsIdentityOnPositionAndVelocity) {
-  RobotInstance robot(plugin_named("ball3d"), {});
-  const PointJacobian pj =
-      robot.point_jacobian(vec({1, 2, 3, 0.1, 0.2, 0.3}), 0, {1, 2, 3});
-  EXPECT_TRUE(near(pj.velocity, Eigen::Vector3d(0.1, 0.2, 0.3), 0));
-  Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(6, 6);
-  expected.topLeftCorner(3, 3).setIdentity();
-  expected.bottomRightCorner(3, 3).setIdentity();
-  EXPECT_EQ(pj.jacobian, expected);
-}
+class PointJacobianValues
+    : public ::testing::TestWithParam<PointJacobianValuesCase> {};
 
-TEST(PointJacobianValues, ScaraPointAtTheBaseMovesLikeOneTenthAlongLink1) {
-  RobotInstance robot(plugin_named("scara"), {});
-  // At (0, 0) with theta1_dot = 0.5, the point 0.1 along link 1 moves at
-  // 0.05 along +y.
-  const PointJacobian pj =
-      robot.point_jacobian(vec({0, 0, 0.5, 0}), 0, {-4, -4, 0});
-  EXPECT_TRUE(near(pj.velocity, Eigen::Vector3d(0, 0.05, 0), 1e-15));
-  EXPECT_NEAR(pj.jacobian(1, 0), 0.1, 1e-15);
-}
+TEST_P(PointJacobianValues, Hold) { GetParam().check(); }
 
-TEST(PointJacobianValues, ScaraMidLink2Point) {
-  RobotInstance robot(plugin_named("scara"), {});
-  // Midpoint of link 2 at (0, 0) is (2.75, -4); with rates (1, -1) link 2
-  // translates at 4.5 along +y: v = (0, 4.5, 0).
-  const PointJacobian pj =
-      robot.point_jacobian(vec({0, 0, 1, -1}), 1, {2.75, -4, 0});
-  EXPECT_TRUE(near(pj.velocity, Eigen::Vector3d(0, 4.5, 0), 1e-12));
-  // d p / d theta = (0, 6.75) and (0, 2.25).
-  EXPECT_TRUE(near(pj.jacobian.block(0, 0, 3, 2),
-                   (Eigen::MatrixXd(3, 2) << 0, 0, 6.75, 2.25, 0, 0).finished(),
-                   1e-12));
-}
-
-TEST(PointJacobianValues, ArmPointAtTheBaseIsKeptOffTheBase) {
-  RobotInstance robot(plugin_named("arm4dof"), {});
-  // Link 1 points up; the point 0.1 above the base moves at
-  // 0.1 * theta1_dot toward -x and not at all with the yaw.
-  const PointJacobian pj = robot.point_jacobian(
-      vec({0, kPi / 2, -kPi / 2, -kPi / 2, 0.5, 0.5, 0, 0}), 0, {-4, -4, -1});
-  EXPECT_TRUE(near(pj.velocity, Eigen::Vector3d(-0.05, 0, 0), 1e-15));
-}
-
-TEST(PointJacobianValues, ArmTipMovesLikeTheEndEffector) {
-  RobotInstance robot(plugin_named("arm4dof"), {});
-  const Eigen::VectorXd x = vec({0.3, 1.0, -0.4, -0.9, 0.2, -0.1, 0.3, 0.4});
-  const auto [tip, tip_velocity] = robot.end_effector(x);
-  EXPECT_TRUE(
-      near(robot.point_jacobian(x, 2, tip).velocity, tip_velocity, 1e-14));
-}
+INSTANTIATE_TEST_SUITE_P(
+    robots, PointJacobianValues,
+    ::testing::Values(
+        PointJacobianValuesCase{
+            "UnicycleVelocityRowsFollowSpeedAndHeading",
+            [] {
+              RobotInstance robot(plugin_named("unicycle"), {});
+              // v = 2 heading +y: c_r_dot = (0, 2, 0); d/dv = (0, 1), d/dtheta
+              // = (-2, 0).
+              const PointJacobian pj =
+                  robot.point_jacobian(vec({1, 2, 2, kPi / 2}), 0, {1, 2, 0});
+              EXPECT_TRUE(near(pj.velocity, Eigen::Vector3d(0, 2, 0), 1e-15));
+              Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(6, 4);
+              expected(0, 0) = expected(1, 1) = 1;
+              expected(3, 3) = -2;
+              expected(4, 2) = 1;
+              EXPECT_TRUE(near(pj.jacobian, expected, 1e-15));
+            }},
+        PointJacobianValuesCase{
+            "BallIsIdentityOnPositionAndVelocity",
+            [] {
+              RobotInstance robot(plugin_named("ball3d"), {});
+              const PointJacobian pj = robot.point_jacobian(
+                  vec({1, 2, 3, 0.1, 0.2, 0.3}), 0, {1, 2, 3});
+              EXPECT_TRUE(near(pj.velocity, Eigen::Vector3d(0.1, 0.2, 0.3), 0));
+              Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(6, 6);
+              expected.topLeftCorner(3, 3).setIdentity();
+              expected.bottomRightCorner(3, 3).setIdentity();
+              EXPECT_EQ(pj.jacobian, expected);
+            }},
+        PointJacobianValuesCase{
+            "ScaraPointAtTheBaseMovesLikeOneTenthAlongLink1",
+            [] {
+              RobotInstance robot(plugin_named("scara"), {});
+              // At (0, 0) with theta1_dot = 0.5, the point 0.1 along link 1
+              // moves at 0.05 along +y.
+              const PointJacobian pj =
+                  robot.point_jacobian(vec({0, 0, 0.5, 0}), 0, {-4, -4, 0});
+              EXPECT_TRUE(
+                  near(pj.velocity, Eigen::Vector3d(0, 0.05, 0), 1e-15));
+              EXPECT_NEAR(pj.jacobian(1, 0), 0.1, 1e-15);
+            }},
+        PointJacobianValuesCase{
+            "ScaraMidLink2Point",
+            [] {
+              RobotInstance robot(plugin_named("scara"), {});
+              // Midpoint of link 2 at (0, 0) is (2.75, -4); with rates (1, -1)
+              // link 2 translates at 4.5 along +y: v = (0, 4.5, 0).
+              const PointJacobian pj =
+                  robot.point_jacobian(vec({0, 0, 1, -1}), 1, {2.75, -4, 0});
+              EXPECT_TRUE(near(pj.velocity, Eigen::Vector3d(0, 4.5, 0), 1e-12));
+              // d p / d theta = (0, 6.75) and (0, 2.25).
+              EXPECT_TRUE(near(
+                  pj.jacobian.block(0, 0, 3, 2),
+                  (Eigen::MatrixXd(3, 2) << 0, 0, 6.75, 2.25, 0, 0).finished(),
+                  1e-12));
+            }},
+        PointJacobianValuesCase{
+            "ArmPointAtTheBaseIsKeptOffTheBase",
+            [] {
+              RobotInstance robot(plugin_named("arm4dof"), {});
+              // Link 1 points up; the point 0.1 above the base moves at
+              // 0.1 * theta1_dot toward -x and not at all with the yaw.
+              const PointJacobian pj = robot.point_jacobian(
+                  vec({0, kPi / 2, -kPi / 2, -kPi / 2, 0.5, 0.5, 0, 0}), 0,
+                  {-4, -4, -1});
+              EXPECT_TRUE(
+                  near(pj.velocity, Eigen::Vector3d(-0.05, 0, 0), 1e-15));
+            }},
+        PointJacobianValuesCase{
+            "ArmTipMovesLikeTheEndEffector",
+            [] {
+              RobotInstance robot(plugin_named("arm4dof"), {});
+              const Eigen::VectorXd x =
+                  vec({0.3, 1.0, -0.4, -0.9, 0.2, -0.1, 0.3, 0.4});
+              const auto [tip, tip_velocity] = robot.end_effector(x);
+              EXPECT_TRUE(near(robot.point_jacobian(x, 2, tip).velocity,
+                               tip_velocity, 1e-14));
+            }}),
+    [](const auto& info) { return info.param.label; });
 
 }  // namespace
 }  // namespace bis::test
