@@ -14,6 +14,11 @@ endif()
 configure_file(build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.h @ONLY)
 
 add_library(bis_host STATIC
+  analysis/frontier.cc
+  analysis/hybrid_score.cc
+  analysis/method_analysis.cc
+  analysis/method_points.cc
+  analysis/score_table.cc
   geometry/closest_points.cc
   io/proto_io.cc
   loader/content_hash.cc
