@@ -19,6 +19,9 @@ add_library(bis_host STATIC
   analysis/method_analysis.cc
   analysis/method_points.cc
   analysis/score_table.cc
+  diff/result_diff.cc
+  export/result_table.cc
+  export/table_format.cc
   geometry/closest_points.cc
   io/proto_io.cc
   loader/content_hash.cc

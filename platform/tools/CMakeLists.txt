@@ -1,6 +1,7 @@
 # The `bis` command, one file per subcommand.
 add_executable(bis
   main.cc commands.cc common_flags.cc summary.cc
+  cmd_diff.cc cmd_export.cc
   cmd_generate.cc cmd_plugins.cc cmd_run.cc)
 target_link_libraries(bis PRIVATE bis_host gflags)
 target_include_directories(bis PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

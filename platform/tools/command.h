@@ -24,6 +24,8 @@ const std::vector<Command>& commands();
 int run_plugins(const std::vector<std::string>& args);
 int run_run(const std::vector<std::string>& args);
 int run_generate(const std::vector<std::string>& args);
+int run_diff(const std::vector<std::string>& args);
+int run_export(const std::vector<std::string>& args);
 
 /// Exit codes: 0 success, 1 a run that completed with a negative finding
 /// (e.g. differences), 2 bad input or usage.

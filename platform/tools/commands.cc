@@ -14,6 +14,13 @@ const std::vector<Command>& commands() {
       {"generate", "generate a scenario set (goals and the human's motion)",
        "bis generate --count=N --seconds=S --fps=F --seed=K --out=DIR",
        "tools/cmd_generate.cc", "plugins,out,format", &run_generate},
+      {"diff", "compare two result files, ignoring provenance and timing",
+       "bis diff A B [--rtol=R] [--atol=A] [--metrics=name,...]",
+       "tools/cmd_diff.cc", "", &run_diff},
+      {"export", "write a result file's episodes or aggregates as CSV or JSON",
+       "bis export RESULT [--format=csv|json] [--table=episodes|aggregates] "
+       "[--out=FILE] [--force]",
+       "tools/cmd_export.cc", "format,out,force", &run_export},
   };
   return list;
 }

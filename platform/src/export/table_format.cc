@@ -1,0 +1,113 @@
+#include "export/table_format.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+namespace bis::host {
+namespace {
+
+std::string uint_text(uint64_t value) {
+  char buf[24];
+  auto res = std::to_chars(buf, buf + sizeof(buf), value);
+  return std::string(buf, res.ptr);
+}
+
+std::string csv_field(const std::string& s) {
+  const bool quote = s.find_first_of(",\"\r\n") != std::string::npos ||
+                     (!s.empty() && (s.front() == ' ' || s.back() == ' '));
+  if (!quote) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string csv_cell(const Cell& cell) {
+  if (const auto* s = std::get_if<std::string>(&cell)) return csv_field(*s);
+  if (const auto* d = std::get_if<double>(&cell)) return number_text(*d);
+  if (const auto* u = std::get_if<uint64_t>(&cell)) return uint_text(*u);
+  return "";
+}
+
+std::string json_cell(const Cell& cell) {
+  if (const auto* s = std::get_if<std::string>(&cell)) return json_string(*s);
+  if (const auto* d = std::get_if<double>(&cell))
+    return std::isfinite(*d) ? number_text(*d) : json_string(number_text(*d));
+  if (const auto* u = std::get_if<uint64_t>(&cell)) return uint_text(*u);
+  return "null";
+}
+
+}  // namespace
+
+std::string number_text(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buf[32];
+  auto res = std::to_chars(buf, buf + sizeof(buf), value);
+  return std::string(buf, res.ptr);
+}
+
+std::string json_string(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof(buf), "\\u%04x",
+                        static_cast<unsigned>(static_cast<unsigned char>(c)));
+          out += buf;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string to_csv(const Table& table) {
+  std::string out;
+  for (size_t c = 0; c < table.columns.size(); ++c)
+    out += (c ? "," : "") + csv_field(table.columns[c]);
+  out += "\n";
+  for (const auto& row : table.rows) {
+    for (size_t c = 0; c < row.size(); ++c)
+      out += (c ? "," : "") + csv_cell(row[c]);
+    out += "\n";
+  }
+  return out;
+}
+
+std::string to_json(const Table& table) {
+  if (table.rows.empty()) return "[]\n";
+  std::string out = "[\n";
+  for (size_t r = 0; r < table.rows.size(); ++r) {
+    out += "{";
+    const auto& row = table.rows[r];
+    for (size_t c = 0; c < row.size(); ++c)
+      out += (c ? ", " : "") + json_string(table.columns[c]) + ": " +
+             json_cell(row[c]);
+    out += r + 1 < table.rows.size() ? "},\n" : "}\n";
+  }
+  return out + "]\n";
+}
+
+}  // namespace bis::host

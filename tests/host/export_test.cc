@@ -1,0 +1,308 @@
+// Result files as CSV and JSON tables: columns, quoting, exact numbers, and
+// `bis export` writing to stdout or atomically to --out.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "export/result_table.h"
+#include "export/table_format.h"
+#include "host/result_fixture.hpp"
+#include "io/proto_io.h"
+
+namespace bis::host {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kEpisodeHeader =
+    "configuration,robot,controller,controller_label,robot_param:radius,"
+    "param:d_min,param:eta,param:form,scenario,seed,status,reason,"
+    "efficiency,collisions,safety,nearest_distance,intervention_fraction,"
+    "mean_correction,infeasible_frames,robot_goals,human_goals,"
+    "collision_frames";
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) out.push_back(line);
+  return out;
+}
+
+TEST(ExportCsv, HeaderAndRows) {
+  const auto lines = lines_of(to_csv(episode_table(bis::test::small_result())));
+  ASSERT_EQ(lines.size(), 7u);
+  EXPECT_EQ(lines[0], kEpisodeHeader);
+  // The id holds a comma, so it is quoted; absent parameters are empty.
+  EXPECT_EQ(lines[1],
+            "\"ball3d/ssa{d_min=2,eta=1}\",ball3d,ssa,ssa,,2,1,,s000,1000,OK,,"
+            "10,0,-0.1,1.25,0,0,0,0,0,0");
+  // Shortest round-trip form of -0.1 * 3.
+  EXPECT_EQ(lines[3],
+            "\"ball3d/ssa{d_min=2,eta=1}\",ball3d,ssa,ssa,,2,1,,s002,1002,OK,,"
+            "12,1,-0.30000000000000004,1.25,0,0,0,0,0,0");
+  // Inner quotes doubled; a choice parameter is its name.
+  EXPECT_EQ(lines[4],
+            "ball3d/bfm{form=zeroing_barrier},ball3d,bfm,\"bfm \"\"zb\"\"\","
+            "0.5,,,zeroing_barrier,s000,1010,OK,,11,0,-0.1,2.25,0,0,0,0,0,0");
+}
+
+TEST(ExportCsv, AggregateTable) {
+  const auto lines =
+      lines_of(to_csv(aggregate_table(bis::test::small_result())));
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0].substr(0, lines[0].find(",efficiency")),
+            "configuration,robot,controller,controller_label,"
+            "robot_param:radius,param:d_min,param:eta,param:form,episodes,"
+            "failed");
+  EXPECT_EQ(lines[1].rfind("\"ball3d/ssa{d_min=2,eta=1}\",ball3d,ssa,ssa,,2,"
+                           "1,,3,0,11,",
+                           0),
+            0u)
+      << lines[1];
+}
+
+TEST(ExportCsv, QuotingAndNonFiniteNumbers) {
+  Table t;
+  t.columns = {"a", "b,c"};
+  t.rows = {
+      {std::string("x\ny"), std::numeric_limits<double>::infinity()},
+      {std::string(" pad"), Cell{}},
+      {std::string("plain"), static_cast<uint64_t>(18446744073709551615u)}};
+  EXPECT_EQ(to_csv(t),
+            "a,\"b,c\"\n\"x\ny\",inf\n\" pad\",\nplain,18446744073709551615\n");
+}
+
+// A minimal JSON reader, enough to check that the output parses and holds
+// the expected structure and values.
+struct Json;
+using JsonObject = std::vector<std::pair<std::string, Json>>;
+using JsonArray = std::vector<Json>;
+struct Json {
+  std::variant<std::nullptr_t, bool, double, std::string,
+               std::shared_ptr<JsonArray>, std::shared_ptr<JsonObject>>
+      v;
+  const Json& at(const std::string& key) const {
+    for (const auto& [k, val] : *std::get<std::shared_ptr<JsonObject>>(v))
+      if (k == key) return val;
+    throw std::runtime_error("no key " + key);
+  }
+};
+
+class JsonReader {
+ public:
+  explicit JsonReader(const std::string& text) : s_(text) {}
+  Json document() {
+    Json j = value();
+    skip();
+    if (i_ != s_.size()) fail("trailing text");
+    return j;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) {
+    throw std::runtime_error(what + " at " + std::to_string(i_));
+  }
+  void skip() {
+    while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_])))
+      ++i_;
+  }
+  void expect(char c) {
+    skip();
+    if (i_ >= s_.size() || s_[i_] != c) fail(std::string("expected ") + c);
+    ++i_;
+  }
+  bool consume(char c) {
+    skip();
+    if (i_ < s_.size() && s_[i_] == c) return ++i_, true;
+    return false;
+  }
+  std::string string() {
+    expect('"');
+    std::string out;
+    while (i_ < s_.size() && s_[i_] != '"') {
+      char c = s_[i_++];
+      if (static_cast<unsigned char>(c) < 0x20) fail("raw control character");
+      if (c == '\\') {
+        c = s_.at(i_++);
+        if (c == 'n') c = '\n';
+        if (c == 't') c = '\t';
+        if (c == 'r') c = '\r';
+        if (c == 'u') {
+          c = static_cast<char>(std::stoi(s_.substr(i_, 4), nullptr, 16));
+          i_ += 4;
+        }
+      }
+      out += c;
+    }
+    expect('"');
+    return out;
+  }
+  Json value() {
+    skip();
+    if (i_ >= s_.size()) fail("unexpected end");
+    const char c = s_[i_];
+    if (c == '{') {
+      ++i_;
+      auto obj = std::make_shared<JsonObject>();
+      if (!consume('}')) {
+        do {
+          std::string key = string();
+          expect(':');
+          obj->emplace_back(key, value());
+        } while (consume(','));
+        expect('}');
+      }
+      return {obj};
+    }
+    if (c == '[') {
+      ++i_;
+      auto arr = std::make_shared<JsonArray>();
+      if (!consume(']')) {
+        do arr->push_back(value());
+        while (consume(','));
+        expect(']');
+      }
+      return {arr};
+    }
+    if (c == '"') return {string()};
+    for (auto [word, j] :
+         {std::pair{"null", Json{nullptr}}, std::pair{"true", Json{true}},
+          std::pair{"false", Json{false}}}) {
+      if (s_.compare(i_, std::strlen(word), word) == 0) {
+        i_ += std::strlen(word);
+        return j;
+      }
+    }
+    double d;
+    const auto res = std::from_chars(s_.data() + i_, s_.data() + s_.size(), d);
+    if (res.ec != std::errc() || s_[i_] == '+') fail("bad value");
+    i_ = static_cast<size_t>(res.ptr - s_.data());
+    return {d};
+  }
+  const std::string& s_;
+  size_t i_ = 0;
+};
+
+TEST(ExportJson, ParsesAsAnArrayOfObjects) {
+  const auto result = bis::test::small_result();
+  const std::string text = to_json(episode_table(result));
+  const Json doc = JsonReader(text).document();
+  const auto& rows = *std::get<std::shared_ptr<JsonArray>>(doc.v);
+  ASSERT_EQ(rows.size(), 6u);
+  const auto& first = *std::get<std::shared_ptr<JsonObject>>(rows[0].v);
+  ASSERT_EQ(first.size(), 22u);
+  EXPECT_EQ(first[0].first, "configuration");
+  EXPECT_EQ(std::get<std::string>(first[0].second.v),
+            "ball3d/ssa{d_min=2,eta=1}");
+  EXPECT_EQ(std::get<double>(rows[0].at("param:eta").v), 1);
+  EXPECT_TRUE(std::holds_alternative<std::nullptr_t>(
+      rows[0].at("robot_param:radius").v));
+  EXPECT_EQ(std::get<std::string>(rows[3].at("controller_label").v),
+            "bfm \"zb\"");
+  EXPECT_EQ(std::get<double>(rows[3].at("seed").v), 1010);
+  // Numbers come back bit for bit.
+  for (int i = 0; i < 6; ++i)
+    EXPECT_EQ(std::get<double>(rows[i].at("safety").v),
+              result.episodes(i).metrics().safety());
+  EXPECT_EQ(to_json(Table{{"a"}, {}}), "[]\n");
+}
+
+TEST(ExportJson, NonFiniteNumbersAndEscapes) {
+  Table t;
+  t.columns = {"x", "s"};
+  t.rows = {
+      {std::numeric_limits<double>::quiet_NaN(), std::string("a\tb\x01")}};
+  EXPECT_EQ(to_json(t), "[\n{\"x\": \"nan\", \"s\": \"a\\tb\\u0001\"}\n]\n");
+}
+
+TEST(ExportTable, BadConfigurationIndexNamesTheField) {
+  auto r = bis::test::small_result();
+  r.mutable_episodes(5)->set_configuration(2);
+  try {
+    episode_table(r);
+    FAIL() << "expected ExportError";
+  } catch (const ExportError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "episodes[5].configuration: 2 is out of range (2 "
+              "configurations)");
+  }
+}
+
+struct Outcome {
+  int exit_code;
+  std::string output;
+};
+
+Outcome run_bis(const std::string& args) {
+  const std::string command = std::string(BIS_BINARY) + " " + args + " 2>&1";
+  Outcome out{-1, ""};
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return out;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0)
+    out.output.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return out;
+}
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+TEST(ExportCli, StdoutOutAndForce) {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("bis_export_cli_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto result = bis::test::small_result();
+  const fs::path in = dir / "r.binpb";
+  write_proto(in, result, true);
+
+  auto out = run_bis("export " + in.string());
+  EXPECT_EQ(out.exit_code, 0) << out.output;
+  EXPECT_EQ(out.output, to_csv(episode_table(result)));
+
+  const fs::path json = dir / "r.json";
+  out = run_bis("export " + in.string() +
+                " --format=json --table=aggregates --out=" + json.string());
+  EXPECT_EQ(out.exit_code, 0) << out.output;
+  EXPECT_EQ(out.output, "");
+  EXPECT_EQ(slurp(json), to_json(aggregate_table(result)));
+
+  out = run_bis("export " + in.string() + " --out=" + json.string());
+  EXPECT_EQ(out.exit_code, 2);
+  EXPECT_EQ(out.output, "bis export: " + json.string() +
+                            ": already exists (pass --force to replace it)\n");
+  EXPECT_EQ(slurp(json), to_json(aggregate_table(result))) << "untouched";
+  out = run_bis("export " + in.string() + " --force --out=" + json.string());
+  EXPECT_EQ(out.exit_code, 0) << out.output;
+  EXPECT_EQ(slurp(json), to_csv(episode_table(result)));
+
+  out = run_bis("export " + in.string() + " --format=xml");
+  EXPECT_EQ(out.exit_code, 2);
+  EXPECT_EQ(out.output,
+            "bis export: --format: expected csv or json, got 'xml'\n");
+  out = run_bis("export " + (dir / "missing.binpb").string());
+  EXPECT_EQ(out.exit_code, 2);
+  EXPECT_NE(out.output.find("missing.binpb: no such file"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace bis::host
