@@ -1,0 +1,400 @@
+// Exact solvers for the projection problems of the optimization-based safe
+// controllers:
+//
+//   minimize |u - u0|^2  subject to  a_i . u <= b_i  (i = 1..m)
+//                        and optionally u_min <= u <= u_max.
+//
+// - project_halfspace: the closed form for m = 1 without bounds.
+// - solve_projection_qp: the Goldfarb-Idnani dual active-set method, exact
+//   in finitely many steps, with or without box bounds; it reports
+//   infeasibility (with a Farkas-type argument: a violated constraint that no
+//   nonnegative combination of the active ones can repair).
+// - kkt_residuals: the four KKT residuals of a solution and its multipliers,
+//   so that tests and users can certify any result independently.
+//
+// Why hand-written: Debian 12 packages no C/C++ QP solver of this kind
+// (`apt-cache search quadprog` finds only the R package, qpOASES is absent),
+// and the problems here are tiny and dense (n_u <= kMaxDim), solved every
+// frame. With the identity Hessian the dual method needs no factorisation of
+// H, its first iterate is u0 itself (so a feasible u0 is returned bit for
+// bit), and all storage is fixed-capacity: no heap allocation per call.
+//
+// Capacity: n_u <= bis::kMaxDim and m <= kMaxQpConstraints general
+// half-spaces, plus up to 2 n_u finite box bounds.
+#ifndef BIS_QP_HPP_
+#define BIS_QP_HPP_
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "bis/plugin.hpp"
+
+namespace bis {
+
+/// Most general half-spaces a_i . u <= b_i one problem may hold.
+inline constexpr int kMaxQpConstraints = 32;
+
+/// A vector with one entry per general half-space (fixed capacity).
+using QpVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxQpConstraints, 1>;
+/// The m x n matrix whose row i is a_i (fixed capacity).
+using QpMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0,
+                               kMaxQpConstraints, kMaxDim>;
+
+enum class QpStatus {
+  kOptimal,         ///< u is the unique minimiser.
+  kInfeasible,      ///< no u satisfies all constraints; u is u0.
+  kIterationLimit,  ///< numerical trouble (should not happen); u is the last
+                    ///< iterate.
+  kInvalid,         ///< dimensions beyond capacity or inconsistent.
+};
+
+/// A solution with its Lagrange multipliers (all >= 0 when optimal):
+/// u - u0 + sum_i multipliers_i a_i - lower_multipliers + upper_multipliers
+/// = 0. Box multipliers are 0 (and sized 0) when no bounds were given.
+struct QpSolution {
+  QpStatus status = QpStatus::kInvalid;
+  VecN u;
+  QpVec multipliers;
+  VecN lower_multipliers;
+  VecN upper_multipliers;
+  int active_count = 0;  ///< constraints (general and box) in the final
+                         ///< active set
+  int iterations = 0;
+};
+
+/// Closed form for one half-space a . u <= b:
+/// u = u0 - max(0, a . u0 - b) / |a|^2 a, multiplier max(0, a . u0 - b)/|a|^2.
+/// With a == 0 the constraint reads 0 <= b: u0 when b >= 0, else infeasible.
+inline QpSolution project_halfspace(const Eigen::Ref<const Eigen::VectorXd>& u0,
+                                    const Eigen::Ref<const Eigen::VectorXd>& a,
+                                    double b) {
+  QpSolution s;
+  s.u = u0;
+  s.multipliers = QpVec::Zero(1);
+  const double norm2 = a.squaredNorm();
+  const double violation = a.dot(u0) - b;
+  if (norm2 == 0.0) {
+    s.status = b >= 0.0 ? QpStatus::kOptimal : QpStatus::kInfeasible;
+    return s;
+  }
+  s.status = QpStatus::kOptimal;
+  if (violation > 0.0) {
+    const double lambda = violation / norm2;
+    s.u -= lambda * a;
+    s.multipliers[0] = lambda;
+    s.active_count = 1;
+  }
+  return s;
+}
+
+namespace detail {
+
+// The problem in Goldfarb-Idnani's form: n_i . x >= c_i, with n_i = -a_i,
+// c_i = -b_i for half-spaces, +e_j / u_min_j and -e_j / -u_max_j for bounds.
+struct GiProblem {
+  static constexpr int kCapacity = kMaxQpConstraints + 2 * kMaxDim;
+  Eigen::Matrix<double, kCapacity, kMaxDim> normals;
+  Eigen::Matrix<double, kCapacity, 1> rhs;
+  int count = 0;
+};
+
+// Rotates columns i, j of m so that (x, y) -> (hypot, 0); returns the cosine
+// and sine used.
+template <class M>
+void rotate_columns(M& m, int i, int j, double c, double s, int rows) {
+  for (int r = 0; r < rows; ++r) {
+    const double a = m(r, i), b = m(r, j);
+    m(r, i) = c * a + s * b;
+    m(r, j) = -s * a + c * b;
+  }
+}
+
+}  // namespace detail
+
+/// Solves min |u - u0|^2 s.t. a.row(i) . u <= b_i and, when u_min and u_max
+/// have size n (size 0: no bounds; infinite entries: no bound on that side),
+/// u_min <= u <= u_max. Exact up to rounding; reports kInfeasible when the
+/// constraints admit no point.
+inline QpSolution solve_projection_qp(
+    const Eigen::Ref<const Eigen::VectorXd>& u0,
+    const Eigen::Ref<const Eigen::MatrixXd>& a,
+    const Eigen::Ref<const Eigen::VectorXd>& b,
+    const Eigen::Ref<const Eigen::VectorXd>& u_min,
+    const Eigen::Ref<const Eigen::VectorXd>& u_max) {
+  QpSolution s;
+  const int n = static_cast<int>(u0.size());
+  const int m = static_cast<int>(a.rows());
+  const bool bounded = u_min.size() > 0 || u_max.size() > 0;
+  s.u = u0;
+  if (n < 1 || n > kMaxDim || m > kMaxQpConstraints || a.cols() != n ||
+      b.size() != m || (bounded && (u_min.size() != n || u_max.size() != n))) {
+    s.status = QpStatus::kInvalid;
+    return s;
+  }
+  s.multipliers = QpVec::Zero(m);
+  s.lower_multipliers = VecN::Zero(bounded ? n : 0);
+  s.upper_multipliers = VecN::Zero(bounded ? n : 0);
+
+  // Collect the constraints; origin[k] >= 0 is a half-space index, -1 - j a
+  // lower bound on u_j, -1 - kMaxDim - j an upper bound.
+  detail::GiProblem p;
+  int origin[detail::GiProblem::kCapacity];
+  auto add = [&](const auto& normal, double rhs, int from) {
+    p.normals.row(p.count).head(n) = normal;
+    p.rhs[p.count] = rhs;
+    origin[p.count] = from;
+    ++p.count;
+  };
+  for (int i = 0; i < m; ++i) add(-a.row(i), -b[i], i);
+  if (bounded) {
+    for (int j = 0; j < n; ++j) {
+      if (u_min[j] > u_max[j]) {
+        s.status = QpStatus::kInfeasible;
+        return s;
+      }
+      VecN e = VecN::Zero(n);
+      e[j] = 1.0;
+      if (std::isfinite(u_min[j])) add(e.transpose(), u_min[j], -1 - j);
+      if (std::isfinite(u_max[j]))
+        add(-e.transpose(), -u_max[j], -1 - kMaxDim - j);
+    }
+  }
+  // A zero normal is either always or never satisfied.
+  for (int i = 0; i < p.count; ++i) {
+    if (p.normals.row(i).head(n).squaredNorm() == 0.0 && p.rhs[i] > 0.0) {
+      s.status = QpStatus::kInfeasible;
+      return s;
+    }
+  }
+
+  constexpr double kEps = 1e-12;
+  Eigen::Matrix<double, kMaxDim, kMaxDim> jmat =
+      Eigen::Matrix<double, kMaxDim, kMaxDim>::Identity();
+  Eigen::Matrix<double, kMaxDim, kMaxDim> r =
+      Eigen::Matrix<double, kMaxDim, kMaxDim>::Zero();
+  int active[kMaxDim];
+  double mult[kMaxDim + 1];
+  bool in_active[detail::GiProblem::kCapacity] = {};
+  int q = 0;
+  Eigen::Matrix<double, kMaxDim, 1> x =
+      Eigen::Matrix<double, kMaxDim, 1>::Zero();
+  x.head(n) = u0;
+
+  auto slack = [&](int i) {
+    return p.normals.row(i).head(n).dot(x.head(n)) - p.rhs[i];
+  };
+  auto tolerance = [&](int i) {
+    return kEps * (1.0 + std::abs(p.rhs[i]) +
+                   p.normals.row(i).head(n).norm() * x.head(n).norm());
+  };
+  // Removes active constraint k and restores R to upper-triangular form.
+  auto drop = [&](int k) {
+    in_active[active[k]] = false;
+    for (int c = k; c < q - 1; ++c) {
+      r.col(c).head(q) = r.col(c + 1).head(q);
+      active[c] = active[c + 1];
+      mult[c] = mult[c + 1];
+    }
+    --q;
+    for (int j = k; j < q; ++j) {
+      const double h = std::hypot(r(j, j), r(j + 1, j));
+      if (h == 0.0) continue;
+      const double c = r(j, j) / h, sn = r(j + 1, j) / h;
+      for (int col = j; col < q; ++col) {
+        const double r1 = r(j, col), r2 = r(j + 1, col);
+        r(j, col) = c * r1 + sn * r2;
+        r(j + 1, col) = -sn * r1 + c * r2;
+      }
+      r(j + 1, j) = 0.0;
+      detail::rotate_columns(jmat, j, j + 1, c, sn, n);
+    }
+  };
+
+  const int max_iterations = 10 * (p.count + n) + 20;
+  for (s.iterations = 0; s.iterations < max_iterations;) {
+    // Step 1: the most violated constraint, relative to its tolerance.
+    int viol = -1;
+    double worst = 0.0;
+    for (int i = 0; i < p.count; ++i) {
+      if (in_active[i]) continue;
+      const double si = slack(i);
+      if (si < -tolerance(i) && si < worst) {
+        worst = si;
+        viol = i;
+      }
+    }
+    if (viol < 0) {
+      s.status = QpStatus::kOptimal;
+      break;
+    }
+    const Eigen::Matrix<double, kMaxDim, 1> np = [&] {
+      Eigen::Matrix<double, kMaxDim, 1> v =
+          Eigen::Matrix<double, kMaxDim, 1>::Zero();
+      v.head(n) = p.normals.row(viol).head(n).transpose();
+      return v;
+    }();
+    double new_mult = 0.0;
+    // Step 2: move until viol is satisfied (added) or an active one drops.
+    for (;;) {
+      ++s.iterations;
+      if (s.iterations > max_iterations) break;
+      Eigen::Matrix<double, kMaxDim, 1> d =
+          Eigen::Matrix<double, kMaxDim, 1>::Zero();
+      d.head(n).noalias() = jmat.topLeftCorner(n, n).transpose() * np.head(n);
+      Eigen::Matrix<double, kMaxDim, 1> z =
+          Eigen::Matrix<double, kMaxDim, 1>::Zero();
+      if (q < n)
+        z.head(n).noalias() = jmat.block(0, q, n, n - q) * d.segment(q, n - q);
+      Eigen::Matrix<double, kMaxDim, 1> rv =
+          Eigen::Matrix<double, kMaxDim, 1>::Zero();
+      if (q > 0) {
+        rv.head(q) = d.head(q);
+        r.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(
+            rv.head(q));
+      }
+      constexpr double kInf = std::numeric_limits<double>::infinity();
+      double t1 = kInf;
+      int k_drop = -1;
+      // q <= n <= kMaxDim always (a constraint is added only when z != 0,
+      // i.e. q < n); the second bound tells the compiler so.
+      for (int j = 0; j < q && j < kMaxDim; ++j) {
+        if (rv[j] > 0.0 && mult[j] / rv[j] < t1) {
+          t1 = mult[j] / rv[j];
+          k_drop = j;
+        }
+      }
+      const bool dependent = z.head(n).norm() <= 1e-10 * np.head(n).norm();
+      const double t2 =
+          dependent ? kInf : -slack(viol) / z.head(n).dot(np.head(n));
+      const double t = std::min(t1, t2);
+      if (t == kInf) {
+        s.status = QpStatus::kInfeasible;
+        s.u = u0;
+        s.multipliers.setZero();
+        s.lower_multipliers.setZero();
+        s.upper_multipliers.setZero();
+        s.active_count = 0;
+        return s;
+      }
+      for (int j = 0; j < q; ++j) mult[j] -= t * rv[j];
+      new_mult += t;
+      if (!dependent) x.head(n) += t * z.head(n);
+      if (t == t2) {
+        // Add viol: rotate d so that only its first q + 1 entries remain.
+        for (int j = n - 1; j > q; --j) {
+          const double h = std::hypot(d[j - 1], d[j]);
+          if (d[j] == 0.0) continue;
+          const double c = d[j - 1] / h, sn = d[j] / h;
+          d[j - 1] = h;
+          d[j] = 0.0;
+          detail::rotate_columns(jmat, j - 1, j, c, sn, n);
+        }
+        r.col(q).head(q + 1) = d.head(q + 1);
+        active[q] = viol;
+        mult[q] = new_mult;
+        in_active[viol] = true;
+        ++q;
+        break;
+      }
+      drop(k_drop);
+    }
+    if (s.iterations > max_iterations) break;
+  }
+  if (s.status != QpStatus::kOptimal) {
+    s.status = QpStatus::kIterationLimit;
+  }
+  s.u = x.head(n);
+  s.active_count = q;
+  for (int j = 0; j < q; ++j) {
+    const int from = origin[active[j]];
+    const double value = std::max(0.0, mult[j]);
+    if (from >= 0) {
+      s.multipliers[from] = value;
+    } else if (from >= -kMaxDim) {
+      s.lower_multipliers[-1 - from] = value;
+    } else {
+      s.upper_multipliers[-1 - kMaxDim - from] = value;
+    }
+  }
+  return s;
+}
+
+/// solve_projection_qp without box bounds.
+inline QpSolution solve_projection_qp(
+    const Eigen::Ref<const Eigen::VectorXd>& u0,
+    const Eigen::Ref<const Eigen::MatrixXd>& a,
+    const Eigen::Ref<const Eigen::VectorXd>& b) {
+  const VecN none(0);
+  return solve_projection_qp(u0, a, b, none, none);
+}
+
+/// The KKT residuals of (u, multipliers) for the problem above; all are >= 0
+/// and all vanish exactly at the optimum.
+struct KktResiduals {
+  double primal = 0;  ///< max violation of a_i . u <= b_i and of the box
+  double dual = 0;    ///< max negative part of any multiplier
+  double complementarity = 0;  ///< max |multiplier * constraint slack|
+  double stationarity = 0;     ///< inf-norm of the Lagrangian's gradient
+  double max() const {
+    return std::max({primal, dual, complementarity, stationarity});
+  }
+};
+
+/// Residuals of a solution of solve_projection_qp (same arguments). Infinite
+/// bounds must carry zero multipliers (else dual residual +inf).
+inline KktResiduals kkt_residuals(
+    const Eigen::Ref<const Eigen::VectorXd>& u0,
+    const Eigen::Ref<const Eigen::MatrixXd>& a,
+    const Eigen::Ref<const Eigen::VectorXd>& b,
+    const Eigen::Ref<const Eigen::VectorXd>& u_min,
+    const Eigen::Ref<const Eigen::VectorXd>& u_max, const QpSolution& s) {
+  KktResiduals k;
+  const int n = static_cast<int>(u0.size());
+  VecN grad = s.u - u0;
+  for (int i = 0; i < a.rows(); ++i) {
+    const double lambda = s.multipliers[i];
+    const double gap = a.row(i).dot(s.u) - b[i];
+    k.primal = std::max(k.primal, gap);
+    k.dual = std::max(k.dual, -lambda);
+    k.complementarity = std::max(k.complementarity, std::abs(lambda * gap));
+    grad += lambda * a.row(i).transpose();
+  }
+  if (u_min.size() == n) {
+    for (int j = 0; j < n; ++j) {
+      const double lo = s.lower_multipliers[j], hi = s.upper_multipliers[j];
+      k.dual = std::max({k.dual, -lo, -hi});
+      if (std::isfinite(u_min[j])) {
+        k.primal = std::max(k.primal, u_min[j] - s.u[j]);
+        k.complementarity =
+            std::max(k.complementarity, std::abs(lo * (s.u[j] - u_min[j])));
+      } else if (lo != 0.0) {
+        k.dual = std::numeric_limits<double>::infinity();
+      }
+      if (std::isfinite(u_max[j])) {
+        k.primal = std::max(k.primal, s.u[j] - u_max[j]);
+        k.complementarity =
+            std::max(k.complementarity, std::abs(hi * (u_max[j] - s.u[j])));
+      } else if (hi != 0.0) {
+        k.dual = std::numeric_limits<double>::infinity();
+      }
+      grad[j] += hi - lo;
+    }
+  }
+  k.stationarity = grad.cwiseAbs().maxCoeff();
+  return k;
+}
+
+/// kkt_residuals without box bounds.
+inline KktResiduals kkt_residuals(const Eigen::Ref<const Eigen::VectorXd>& u0,
+                                  const Eigen::Ref<const Eigen::MatrixXd>& a,
+                                  const Eigen::Ref<const Eigen::VectorXd>& b,
+                                  const QpSolution& s) {
+  const VecN none(0);
+  return kkt_residuals(u0, a, b, none, none, s);
+}
+
+}  // namespace bis
+
+#endif  // BIS_QP_HPP_
