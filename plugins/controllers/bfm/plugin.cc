@@ -1,0 +1,3 @@
+#include "controllers/bfm/bfm.hpp"
+
+BIS_PLUGIN_LIBRARY(bis::controller_plugin<bis::controllers::Bfm>())

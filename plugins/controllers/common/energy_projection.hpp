@@ -1,0 +1,148 @@
+// The engine behind the optimization-based controllers (ssa, bfm, sss,
+// unified): per pair an energy E_i with the constraint
+//   E_i_dot = L_f E_i + L_g E_i u <= xi_i,
+// enforced for every pair whose gate is open, and u the exact minimiser of
+// |u - u0|^2 under those half-spaces (and the box u_min <= u <= u_max when
+// `bounded`). One description covers all four methods:
+//   ssa: safety index, xi = -eta,         gated by E >= 0
+//   bfm: either energy, xi = -gamma E,    never gated
+//   sss: safety index, xi = -gamma E,     gated by E >= 0 (or not: BIS)
+#ifndef BIS_CONTROLLERS_COMMON_ENERGY_PROJECTION_HPP_
+#define BIS_CONTROLLERS_COMMON_ENERGY_PROJECTION_HPP_
+
+#include <algorithm>
+
+#include "bis/energy.hpp"
+#include "bis/plugin.hpp"
+#include "bis/qp.hpp"
+#include "controllers/common/input_checks.hpp"
+
+namespace bis::controllers {
+
+/// How the slack xi of each constraint is chosen.
+enum class SlackRule {
+  kConstant,      ///< xi = -eta
+  kProportional,  ///< xi = -gamma * E
+};
+
+/// What an infeasible problem returns (always with
+/// solver_status = BIS_SOLVER_INFEASIBLE).
+enum class Fallback {
+  /// The best feasible relaxation, clipped to the box when `bounded`:
+  /// the projection onto all enforced half-spaces without the box if that
+  /// exists, else onto the critical pair's half-space alone, else u0.
+  kClippedProjection,
+  /// u0 unchanged.
+  kReference,
+};
+
+/// The choices string of the `fallback` parameter, in enum order.
+inline constexpr const char* kFallbackChoices = "clipped_projection|reference";
+
+struct ProjectionSettings {
+  EnergyKind energy = EnergyKind::kSafetyIndex;
+  double d_min = 2.0;
+  double gain = 1.0;  ///< k for the safety index, t for the zeroing barrier
+  SlackRule slack_rule = SlackRule::kConstant;
+  double eta = 0.0;
+  double gamma = 0.0;
+  bool gate = true;           ///< enforce a pair's constraint only if E >= 0
+  double margin_rate = 0.0;   ///< E += margin_rate * dt before gate and xi
+  double slack_offset = 0.0;  ///< xi += slack_offset (BIS's SSA bound)
+  bool bounded = false;       ///< include the box u_min <= u <= u_max
+  Fallback fallback = Fallback::kClippedProjection;
+};
+
+namespace detail {
+
+inline VecN clip(const VecN& u, const ControlInput& in) {
+  return u.cwiseMax(in.u_min).cwiseMin(in.u_max);
+}
+
+}  // namespace detail
+
+/// Computes the safe control of `settings` and fills every diagnostic of
+/// `out`: the critical pair is the one with the largest (margined) energy;
+/// active_constraints counts the pairs whose constraint is enforced;
+/// intervened is 1 iff u differs from u0.
+inline void compute_projection_control(const ProjectionSettings& settings,
+                                       const ControlInput& in,
+                                       ControlOutput& out) {
+  check_input(in, settings.bounded);
+  const int pairs = in.pair_count();
+  if (pairs > kMaxQpConstraints)
+    throw Error(BIS_STATUS_INVALID_ARGUMENT, "too many obstacle pairs");
+  const int nu = in.control_dim();
+  QpMatrix a(pairs, nu);
+  QpVec b(pairs);
+  int enforced = 0;
+  int critical = -1;
+  double critical_value = 0.0;
+  double critical_xi = 0.0;
+  QpVec::Index critical_row = -1;
+  for (int i = 0; i < pairs; ++i) {
+    const EnergyTerms e =
+        energy(settings.energy, in, i, settings.d_min, settings.gain);
+    const double value = e.value + settings.margin_rate * in.dt();
+    const double xi = (settings.slack_rule == SlackRule::kConstant
+                           ? -settings.eta
+                           : -settings.gamma * value) +
+                      settings.slack_offset;
+    const bool on = !settings.gate || value >= 0.0;
+    if (critical < 0 || value > critical_value) {
+      critical = i;
+      critical_value = value;
+      critical_xi = xi;
+      critical_row = on ? enforced : -1;
+      out.lg_phi = e.lg;
+      out.raw->lf_phi = e.lf;
+    }
+    if (on) {
+      a.row(enforced) = e.lg.transpose();
+      b[enforced] = xi - e.lf;
+      ++enforced;
+    }
+  }
+  out.raw->critical_pair = static_cast<uint32_t>(critical);
+  out.raw->phi = critical_value;
+  out.raw->slack = critical_xi;
+  out.raw->active_constraints = static_cast<uint32_t>(enforced);
+  if (enforced == 0 && !settings.bounded) return;  // u = u0, solver not run
+
+  const auto rows = a.topRows(enforced);
+  const auto rhs = b.head(enforced);
+  QpSolution sol;
+  if (!settings.bounded && enforced == 1) {
+    const VecN normal = rows.row(0).transpose();  // contiguous: no copy in Ref
+    sol = project_halfspace(in.u0, normal, rhs[0]);
+  } else if (settings.bounded) {
+    sol = solve_projection_qp(in.u0, rows, rhs, in.u_min, in.u_max);
+  } else {
+    sol = solve_projection_qp(in.u0, rows, rhs);
+  }
+  if (sol.status == QpStatus::kOptimal) {
+    out.raw->solver_status = BIS_SOLVER_OPTIMAL;
+    out.u = sol.u;
+  } else if (sol.status == QpStatus::kInfeasible) {
+    out.raw->solver_status = BIS_SOLVER_INFEASIBLE;
+    if (settings.fallback == Fallback::kReference) {
+      out.u = in.u0;
+    } else {
+      // Relax the box first, then keep only the critical pair.
+      QpSolution relaxed = solve_projection_qp(in.u0, rows, rhs);
+      if (relaxed.status != QpStatus::kOptimal && critical_row >= 0) {
+        const VecN normal = rows.row(critical_row).transpose();
+        relaxed = project_halfspace(in.u0, normal, rhs[critical_row]);
+      }
+      VecN u = relaxed.status == QpStatus::kOptimal ? relaxed.u : VecN(in.u0);
+      out.u = settings.bounded ? detail::clip(u, in) : u;
+    }
+  } else {
+    throw Error(BIS_STATUS_NUMERICAL_FAILURE, "projection QP did not converge");
+  }
+  out.raw->intervened = (out.u.array() != in.u0.array()).any() ? 1 : 0;
+}
+
+}  // namespace bis::controllers
+
+#endif  // BIS_CONTROLLERS_COMMON_ENERGY_PROJECTION_HPP_

@@ -1,0 +1,3 @@
+#include "controllers/none/none.hpp"
+
+BIS_PLUGIN_LIBRARY(bis::controller_plugin<bis::controllers::None>())

@@ -1,0 +1,3 @@
+#include "controllers/pfm/pfm.hpp"
+
+BIS_PLUGIN_LIBRARY(bis::controller_plugin<bis::controllers::Pfm>())

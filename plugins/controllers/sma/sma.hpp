@@ -1,0 +1,45 @@
+// sma: the sliding mode algorithm. When the safety index
+// phi = d_min^2 - d^2 - k d_dot of a pair is >= 0,
+//   u = u0 - c2 L_g phi^T,
+// c2 large enough that phi_dot = L_f phi - c2 |L_g phi|^2 + L_g phi u0 < 0.
+// Several pairs: the corrections are summed.
+#ifndef BIS_CONTROLLERS_SMA_SMA_HPP_
+#define BIS_CONTROLLERS_SMA_SMA_HPP_
+
+#include "bis/energy.hpp"
+#include "bis/plugin.hpp"
+#include "controllers/common/correction.hpp"
+
+namespace bis::controllers {
+
+class Sma {
+ public:
+  static constexpr const char* kName = "sma";
+  static constexpr const char* kVersion = "1.0.0";
+  static constexpr const char* kSummary =
+      "Sliding mode algorithm: u = u0 - c2 L_g phi^T while phi >= 0.";
+  static constexpr bis_param_decl kParams[] = {
+      real_param("d_min", 2.0, 0.0, 50.0, "Safe distance of phi (m)."),
+      real_param("k", 2.0, 0.0, 100.0, "Gain on d_dot in phi (s)."),
+      real_param("c2", 10.0, 0.0, 1000.0,
+                 "Gain of the correction along -L_g phi (BIS: u_p)."),
+  };
+
+  explicit Sma(const Params& params)
+      : d_min_(params.real("d_min")),
+        k_(params.real("k")),
+        c2_(params.real("c2")) {}
+
+  void compute_control(const ControlInput& in, ControlOutput& out) {
+    apply_corrections(
+        in, out, d_min_, k_,
+        [&](int, const EnergyTerms& e) -> VecN { return -c2_ * e.lg; });
+  }
+
+ private:
+  double d_min_, k_, c2_;
+};
+
+}  // namespace bis::controllers
+
+#endif  // BIS_CONTROLLERS_SMA_SMA_HPP_
