@@ -1,1 +1,15 @@
-# Controller and SDK tests.
+# Controller and SDK tests: the QP solvers, the energy functions, Theorem 1
+# on random data and on every robot model, and the controller plugins through
+# their ABI tables. Suite names start with "controllers_" so that
+# `ctest -R controllers` selects them.
+bis_add_gtest(controllers_qp_test SOURCES qp_test.cc LABELS controllers)
+bis_add_gtest(controllers_energy_test SOURCES energy_test.cc
+              LABELS controllers)
+bis_add_gtest(controllers_theorem1_test SOURCES theorem1_test.cc
+              LABELS controllers)
+bis_add_gtest(controllers_methods_test
+              SOURCES hand_example_test.cc equivalence_test.cc
+                      multi_pair_test.cc
+              LABELS controllers)
+bis_add_gtest(controllers_no_allocation_test SOURCES no_allocation_test.cc
+              LABELS controllers)

@@ -1,0 +1,193 @@
+// Several obstacle pairs: the optimization-based methods satisfy every
+// enforced pair's half-space and are the exact projection (checked against
+// an independent enumeration of active sets); PFM and SMA sum the
+// corrections of the pairs with phi >= 0.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <limits>
+
+#include "bis/energy.hpp"
+#include "controllers/bfm/bfm.hpp"
+#include "controllers/pfm/pfm.hpp"
+#include "controllers/random_inputs.hpp"
+#include "controllers/sma/sma.hpp"
+#include "controllers/ssa/ssa.hpp"
+#include "controllers/sss/sss.hpp"
+#include "controllers/unified/unified.hpp"
+#include "support/control_input_storage.hpp"
+
+namespace bis::testing {
+namespace {
+
+// min |u - u0|^2 s.t. rows u <= rhs by enumerating active sets.
+Eigen::VectorXd enumerate_projection(const Eigen::VectorXd& u0,
+                                     const Eigen::MatrixXd& rows,
+                                     const Eigen::VectorXd& rhs, bool& found) {
+  const int m = static_cast<int>(rows.rows()), n = static_cast<int>(u0.size());
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd best_u = u0;
+  found = false;
+  for (int mask = 0; mask < (1 << m); ++mask) {
+    std::vector<int> idx;
+    for (int i = 0; i < m; ++i)
+      if (mask & (1 << i)) idx.push_back(i);
+    if (static_cast<int>(idx.size()) > n) continue;
+    Eigen::VectorXd u = u0;
+    if (!idx.empty()) {
+      Eigen::MatrixXd as(idx.size(), n);
+      Eigen::VectorXd bs(idx.size());
+      for (size_t k = 0; k < idx.size(); ++k) {
+        as.row(k) = rows.row(idx[k]);
+        bs[k] = rhs[idx[k]];
+      }
+      const Eigen::MatrixXd gram = as * as.transpose();
+      if (gram.fullPivLu().rank() < static_cast<int>(idx.size())) continue;
+      u = u0 - as.transpose() * gram.ldlt().solve(as * u0 - bs);
+    }
+    const bool feasible = m == 0 || ((rows * u - rhs).array() <=
+                                     1e-9 * (1 + rhs.cwiseAbs().maxCoeff()))
+                                        .all();
+    if (feasible && (u - u0).squaredNorm() < best) {
+      best = (u - u0).squaredNorm();
+      best_u = u;
+      found = true;
+    }
+  }
+  return best_u;
+}
+
+struct Method {
+  const bis_controller_plugin* plugin;
+  ParamList params;
+  EnergyKind energy;
+  double d_min, gain;
+  bool gated;
+  bool constant;  // xi = -value else -value * E
+  double value;
+};
+
+TEST(controllers_multi_pair, ProjectionsSatisfyEveryEnforcedPair) {
+  Rng rng(51);
+  int multi_active = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int nu = rng.integer(1, 3);
+    ControlInputStorage s(rng.integer(nu, 8), nu);
+    randomise_dynamics(rng, s);
+    const int pairs = rng.integer(2, 4);
+    for (int i = 0; i < pairs; ++i) add_random_pair(rng, s, 0.3, 3.0);
+    s.input();  // sets the pairs' jacobian pointers
+    const std::vector<Method> methods = {
+        {controller_table<controllers::Ssa>(),
+         {},
+         EnergyKind::kSafetyIndex,
+         2.0,
+         2.0,
+         true,
+         true,
+         10.0},
+        {controller_table<controllers::Bfm>(),
+         {},
+         EnergyKind::kZeroingBarrier,
+         3.0,
+         0.5,
+         false,
+         false,
+         1.0},
+        {controller_table<controllers::Sss>(),
+         {},
+         EnergyKind::kSafetyIndex,
+         2.0,
+         1.0,
+         true,
+         false,
+         5.0},
+        {controller_table<controllers::Unified>(),
+         {{"gate", 0}},
+         EnergyKind::kSafetyIndex,
+         2.0,
+         1.0,
+         false,
+         false,
+         5.0},
+    };
+    for (const Method& m : methods) {
+      const ControlResult r = run_controller(m.plugin, m.params, s);
+      ASSERT_EQ(r.status, BIS_STATUS_OK) << r.message;
+      // The half-spaces recomputed from the pairs.
+      Eigen::MatrixXd rows(0, nu);
+      Eigen::VectorXd rhs(0);
+      double worst = -std::numeric_limits<double>::infinity();
+      for (int i = 0; i < pairs; ++i) {
+        const EnergyTerms e =
+            energy(m.energy, s.pairs[i], m.d_min, m.gain, s.f, s.g);
+        worst = std::max(worst, e.value);
+        if (m.gated && e.value < 0) continue;
+        const double xi = m.constant ? -m.value : -m.value * e.value;
+        rows.conservativeResize(rows.rows() + 1, nu);
+        rhs.conservativeResize(rhs.size() + 1);
+        rows.row(rows.rows() - 1) = e.lg.transpose();
+        rhs[rhs.size() - 1] = xi - e.lf;
+      }
+      EXPECT_DOUBLE_EQ(r.phi, worst) << "critical pair = largest energy";
+      EXPECT_EQ(r.active_constraints, static_cast<uint32_t>(rows.rows()));
+      bool found = false;
+      const Eigen::VectorXd expected =
+          enumerate_projection(s.u0, rows, rhs, found);
+      if (!found) {
+        EXPECT_EQ(r.solver_status, BIS_SOLVER_INFEASIBLE);
+        continue;
+      }
+      if (rows.rows() > 0) {
+        EXPECT_EQ(r.solver_status, BIS_SOLVER_OPTIMAL);
+      }
+      EXPECT_LE((r.u - expected).norm(), 1e-8 * (1 + expected.norm()))
+          << m.plugin->info.name << " trial " << trial;
+      if (rows.rows() > 0) {
+        const double violation = (rows * r.u - rhs).maxCoeff();
+        EXPECT_LE(violation, 1e-9 * (1 + rhs.cwiseAbs().maxCoeff()));
+        multi_active += ((rows * r.u - rhs).array().abs() < 1e-9).count() > 1;
+      }
+    }
+  }
+  EXPECT_GT(multi_active, 10) << "too few frames with two binding pairs";
+}
+
+TEST(controllers_multi_pair, PfmAndSmaSumCorrections) {
+  Rng rng(52);
+  int summed = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int nu = rng.integer(1, 4);
+    ControlInputStorage s(rng.integer(nu, 8), nu);
+    randomise_dynamics(rng, s);
+    const int pairs = rng.integer(2, 4);
+    for (int i = 0; i < pairs; ++i) add_random_pair(rng, s, 0.5, 3.5);
+    s.input();  // sets the pairs' jacobian pointers
+    Eigen::VectorXd pfm_u = s.u0, sma_u = s.u0;
+    int corrected = 0;
+    for (int i = 0; i < pairs; ++i) {
+      const EnergyTerms e1 = safety_index(s.pairs[i], 2.0, 1.0, s.f, s.g);
+      if (e1.value >= 0) {
+        // BIS's PFM form written out: c1 g^T J^T (-grad_c phi).
+        pfm_u +=
+            3.0 * s.g.transpose() * s.jacobians[i].transpose() * (-e1.grad_c);
+        ++corrected;
+      }
+      const EnergyTerms e2 = safety_index(s.pairs[i], 2.0, 2.0, s.f, s.g);
+      if (e2.value >= 0) sma_u -= 10.0 * e2.lg;
+    }
+    summed += corrected > 1;
+    const ControlResult pfm =
+        run_controller(controller_table<controllers::Pfm>(), {}, s);
+    const ControlResult sma =
+        run_controller(controller_table<controllers::Sma>(), {}, s);
+    EXPECT_LE((pfm.u - pfm_u).norm(), 1e-12 * (1 + pfm_u.norm()));
+    EXPECT_LE((sma.u - sma_u).norm(), 1e-12 * (1 + sma_u.norm()));
+    EXPECT_EQ(pfm.active_constraints, static_cast<uint32_t>(corrected));
+    EXPECT_EQ(pfm.intervened, corrected > 0 ? 1 : 0);
+  }
+  EXPECT_GT(summed, 20);
+}
+
+}  // namespace
+}  // namespace bis::testing
