@@ -7,9 +7,10 @@
 //   ssa: safety_index, constant, gate on;
 //   bfm: either energy, proportional, gate off;
 //   sss: safety_index, proportional, gate on (off: BIS's released code).
-// margin_rate adds margin_rate * dt to E before the gate and the slack
-// (BIS's SSA margin: margin_rate = eta + 0.5 with eta raised by 0.5; SSS:
-// 0.5).
+// margin_rate adds margin_rate * dt to E before the gate and the slack. To
+// match ssa with bis_margin (phi += (eta_ssa + 0.5) dt, bound -eta_ssa - 0.5)
+// set margin_rate = eta = eta_ssa + 0.5; to match sss with bis_margin set
+// margin_rate = 0.5.
 #ifndef BIS_CONTROLLERS_UNIFIED_UNIFIED_HPP_
 #define BIS_CONTROLLERS_UNIFIED_UNIFIED_HPP_
 
