@@ -53,6 +53,8 @@ target_include_directories(bis_sdk INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(bis_sdk INTERFACE Eigen3::Eigen)
 target_compile_features(bis_sdk INTERFACE cxx_std_20)
+# Installed as bis::sdk, the same name the build tree uses.
+set_target_properties(bis_sdk PROPERTIES EXPORT_NAME sdk)
 
 if(BIS_BUILD_HOST)
   add_subdirectory(proto)

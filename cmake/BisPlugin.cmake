@@ -6,9 +6,10 @@
 function(bis_add_plugin target)
   cmake_parse_arguments(ARG "" "OUTPUT_DIRECTORY" "SOURCES" ${ARGN})
   add_library(${target} MODULE ${ARG_SOURCES})
-  if(TARGET bis::sdk)
-    target_link_libraries(${target} PRIVATE bis::sdk)
+  if(NOT TARGET bis::sdk)
+    message(FATAL_ERROR "bis_add_plugin: bis::sdk not found (find_package(bis))")
   endif()
+  target_link_libraries(${target} PRIVATE bis::sdk)
   set_target_properties(${target} PROPERTIES
     PREFIX ""
     CXX_VISIBILITY_PRESET hidden

@@ -3,6 +3,7 @@ file(GLOB_RECURSE sources
   ${SOURCE_DIR}/platform/*.h ${SOURCE_DIR}/platform/*.hpp ${SOURCE_DIR}/platform/*.cc
   ${SOURCE_DIR}/plugins/*.hpp ${SOURCE_DIR}/plugins/*.cc
   ${SOURCE_DIR}/tests/*.hpp ${SOURCE_DIR}/tests/*.cc
+  ${SOURCE_DIR}/tests/*.h ${SOURCE_DIR}/tests/*.c
   ${SOURCE_DIR}/bench/*.cc ${SOURCE_DIR}/examples/*.hpp ${SOURCE_DIR}/examples/*.cc)
 list(FILTER sources EXCLUDE REGEX "/build[^/]*/")
 execute_process(COMMAND ${CLANG_FORMAT} --dry-run --Werror ${sources}

@@ -29,3 +29,11 @@ add_test(NAME format.clang_format
   COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${CLANG_FORMAT}
           -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${PROJECT_SOURCE_DIR}/cmake/CheckFormat.cmake)
+
+# A third-party plugin project builds against the installed package and runs.
+if(BIS_BUILD_HOST)
+  add_test(NAME example.out_of_tree_plugin
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/example/build_example.sh
+            ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(example.out_of_tree_plugin PROPERTIES TIMEOUT 300)
+endif()

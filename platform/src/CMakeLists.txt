@@ -20,6 +20,7 @@ add_library(bis_host STATIC
   analysis/method_points.cc
   analysis/score_table.cc
   diff/result_diff.cc
+  experiment/experiment_plan.cc
   export/result_table.cc
   export/table_format.cc
   geometry/closest_points.cc

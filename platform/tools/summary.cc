@@ -58,7 +58,12 @@ Progress::Progress(std::string what)
 
 void Progress::update(size_t done, size_t total) {
   const double t = now_seconds();
-  if (done < total && t - last_draw_ < 0.2) return;
+  // Redraw in place on a terminal; in logs, a line every ~10%.
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  if (tty && done < total && t - last_draw_ < 0.2) return;
+  if (!tty && total > 0 && done < total &&
+      (10 * done / total) == (10 * (done - 1) / total))
+    return;
   last_draw_ = t;
   const double elapsed = t - start_;
   const double eta = done > 0 ? elapsed * (total - done) / done : 0;
@@ -66,8 +71,10 @@ void Progress::update(size_t done, size_t total) {
   const int filled = total ? static_cast<int>(bar * done / total) : bar;
   std::string b(filled, '#');
   b += std::string(bar - filled, '.');
-  std::fprintf(stderr, "\r%s [%s] %zu/%zu  %.1fs elapsed, ETA %.1fs ",
-               what_.c_str(), b.c_str(), done, total, elapsed, eta);
+  std::fprintf(stderr, "%s%s [%s] %zu/%zu  %.1fs elapsed, ETA %.1fs%s",
+               tty ? "\r" : "", what_.c_str(), b.c_str(), done, total, elapsed,
+               eta, tty ? " " : "\n");
+  drawn_ = tty;
   std::fflush(stderr);
 }
 

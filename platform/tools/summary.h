@@ -23,6 +23,7 @@ class Progress {
   std::string what_;
   double start_;
   double last_draw_ = -1;
+  bool drawn_ = false;
 };
 
 }  // namespace bis::tools

@@ -1,4 +1,28 @@
-# Host tests.
+# Host tests: unit tests of the host library and end-to-end tests that run
+# the `bis` binary as a user does.
+add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fixtures/plugins
+                 ${CMAKE_BINARY_DIR}/tests/fixtures/build)
+
+# bis_add_host_test(<name> SOURCES ...): linked with the host library, told
+# where the binary, the sources, the fixtures and a scratch folder are.
+function(bis_add_host_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
+  bis_add_gtest(${name} SOURCES ${ARG_SOURCES} LIBS bis_host)
+  target_compile_definitions(${name} PRIVATE
+    BIS_BINARY="$<TARGET_FILE:bis>"
+    BIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    BIS_BUILD_DIR="${CMAKE_BINARY_DIR}"
+    BIS_FIXTURE_DIR="${CMAKE_BINARY_DIR}/tests/fixtures"
+    BIS_TEST_SCRATCH="${CMAKE_BINARY_DIR}/tests/scratch")
+  add_dependencies(${name} bis bis_all_plugins ${BIS_FIXTURE_TARGETS})
+endfunction()
+
+bis_add_host_test(host_loader_test SOURCES loader_test.cc)
+bis_add_host_test(host_params_test SOURCES params_test.cc)
+bis_add_host_test(host_metrics_test SOURCES metrics_test.cc)
+bis_add_host_test(host_estimation_test SOURCES kalman_filter_test.cc)
+bis_add_host_test(host_geometry_test SOURCES closest_points_test.cc)
+bis_add_host_test(host_cli_test SOURCES cli_test.cc)
 
 # Analysis, diff and export: the diff and export tests also run the binary.
 # Each carries the label host_<name> (ctest -L host_diff).

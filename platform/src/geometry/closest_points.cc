@@ -66,6 +66,9 @@ ClosestPoints ClosestPointQuery::query(const bis_segment* poses,
   fcl::DistanceRequestd request;
   request.enable_nearest_points = true;
   request.enable_signed_distance = true;
+  // The built-in solver has closed forms for sphere-sphere and
+  // sphere-capsule; libccd would iterate GJK to ~1e-6 only.
+  request.gjk_solver_type = fcl::GST_INDEP;
   for (size_t i = 0; i < shapes_.size(); ++i) {
     fcl::Transform3d tf = fcl::Transform3d::Identity();
     if (shapes_[i].capsule) {

@@ -1,0 +1,123 @@
+#include "experiment/experiment_plan.h"
+
+#include "io/proto_io.h"
+#include "loader/params.h"
+
+namespace bis::host {
+namespace {
+
+using Assignment = std::vector<std::pair<std::string, std::string>>;
+
+// The cartesian product of a grid's axes as (name, text value) lists.
+std::vector<Assignment> expand(const bis::v1::PluginGrid& grid,
+                               const std::string& where) {
+  std::vector<Assignment> points(1);
+  for (int a = 0; a < grid.grid_size(); ++a) {
+    const auto& axis = grid.grid(a);
+    const std::string field = where + ".grid[" + std::to_string(a) + "]";
+    if (axis.name().empty())
+      throw ParamError(field + ".name: expected a parameter name");
+    std::vector<std::string> values;
+    for (double v : axis.values()) values.push_back(format_number(v));
+    for (const auto& c : axis.choices()) values.push_back(c);
+    if (values.empty())
+      throw ParamError(field + " ('" + axis.name() +
+                       "'): expected at least one value or choice");
+    std::vector<Assignment> next;
+    for (const auto& p : points) {
+      for (const auto& v : values) {
+        Assignment q = p;
+        q.emplace_back(axis.name(), v);
+        next.push_back(std::move(q));
+      }
+    }
+    points = std::move(next);
+  }
+  return points;
+}
+
+}  // namespace
+
+RunPlan plan_experiment(const bis::v1::Experiment& e,
+                        const std::filesystem::path& path,
+                        const PluginRegistry& registry) {
+  const std::string file = path.string();
+  if (e.robots_size() == 0)
+    throw FileError(file + ": robots: expected at least one robot model");
+  if (e.controllers_size() == 0)
+    throw FileError(file + ": controllers: expected at least one controller");
+  if (e.scenarios().empty())
+    throw FileError(file + ": scenarios: expected a scenario folder");
+  RunPlan plan;
+  plan.experiment = e.name().empty() ? path.stem().string() : e.name();
+  plan.options_message = e.options();
+  plan.options = episode_options(e.options());
+  struct Point {
+    const Plugin* plugin;
+    ParamSet params;
+    std::string label;
+  };
+  std::vector<Point> robots, controllers;
+  for (int r = 0; r < e.robots_size(); ++r) {
+    const std::string where = file + ": robots[" + std::to_string(r) + "]";
+    const Plugin* p;
+    try {
+      p = &registry.get(e.robots(r).plugin(), BIS_KIND_ROBOT);
+    } catch (const LoadError& err) {
+      throw LoadError(where + ".plugin: " + err.what());
+    }
+    for (const auto& a : expand(e.robots(r), where))
+      robots.push_back({p, resolve_params(*p, a, where), e.robots(r).label()});
+  }
+  for (int c = 0; c < e.controllers_size(); ++c) {
+    const std::string where = file + ": controllers[" + std::to_string(c) + "]";
+    const Plugin* p;
+    try {
+      p = &registry.get(e.controllers(c).plugin(), BIS_KIND_CONTROLLER);
+    } catch (const LoadError& err) {
+      throw LoadError(where + ".plugin: " + err.what());
+    }
+    for (const auto& a : expand(e.controllers(c), where))
+      controllers.push_back(
+          {p, resolve_params(*p, a, where), e.controllers(c).label()});
+  }
+  for (const auto& r : robots) {
+    for (const auto& c : controllers) {
+      ConfigSpec spec;
+      spec.robot = r.plugin;
+      spec.robot_params = r.params;
+      spec.controller = c.plugin;
+      spec.controller_params = c.params;
+      spec.label = c.label;
+      plan.configs.push_back(std::move(spec));
+    }
+  }
+  // Configuration ids must be unique: they key results, seeds and diffs.
+  std::vector<std::string> ids;
+  for (const auto& c : plan.configs) {
+    const std::string id = configuration_id(c);
+    for (const auto& seen : ids) {
+      if (seen == id)
+        throw FileError(file + ": configuration '" + id +
+                        "' appears twice (give controllers distinct labels "
+                        "or grids)");
+    }
+    ids.push_back(id);
+  }
+  if (plan.options.interactive) plan.human = default_human(registry);
+  const std::filesystem::path scen =
+      std::filesystem::path(e.scenarios()).is_absolute()
+          ? std::filesystem::path(e.scenarios())
+          : path.parent_path() / e.scenarios();
+  plan.scenarios = load_scenarios(scen, !plan.options.interactive);
+  return plan;
+}
+
+RunPlan load_experiment(const std::filesystem::path& path,
+                        const PluginRegistry& registry) {
+  bis::v1::Experiment e;
+  read_proto(path, &e);
+  return plan_experiment(e, path, registry);
+}
+
+}  // namespace bis::host

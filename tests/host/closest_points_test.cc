@@ -1,0 +1,73 @@
+// FCL's closest points against the closed form for segments and points.
+#include "geometry/closest_points.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <random>
+
+namespace bis::host {
+namespace {
+
+Eigen::Vector3d closest_on_segment(const Eigen::Vector3d& a,
+                                   const Eigen::Vector3d& b,
+                                   const Eigen::Vector3d& p) {
+  const Eigen::Vector3d ab = b - a;
+  const double s = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return a + s * ab;
+}
+
+bis_segment segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  bis_segment s;
+  for (int i = 0; i < 3; ++i) {
+    s.a[i] = a[i];
+    s.b[i] = b[i];
+  }
+  return s;
+}
+
+TEST(ClosestPoints, TwoCapsulesMatchTheClosedForm) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-5, 5);
+  auto rnd = [&] { return Eigen::Vector3d(u(rng), u(rng), u(rng)); };
+  const std::vector<bis_body> bodies = {{BIS_SHAPE_CAPSULE, 0.0},
+                                        {BIS_SHAPE_CAPSULE, 0.0}};
+  // Rigid links: the lengths stay those of the first poses.
+  const Eigen::Vector3d a0(0, 0, 0), d1(4.5, 0, 0), d2(0, 4.5, 0);
+  std::vector<bis_segment> poses = {segment(a0, a0 + d1),
+                                    segment(a0 + d1, a0 + d1 + d2)};
+  ClosestPointQuery query(bodies, poses, 0.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    // A random rigid placement: rotate both links, move the base.
+    const Eigen::Vector3d base = rnd();
+    const Eigen::Matrix3d rot =
+        Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+    const Eigen::Vector3d e1 = base + rot * d1, e2 = e1 + rot * d2;
+    poses = {segment(base, e1), segment(e1, e2)};
+    const Eigen::Vector3d p = rnd();
+    const Eigen::Vector3d c1 = closest_on_segment(base, e1, p);
+    const Eigen::Vector3d c2 = closest_on_segment(e1, e2, p);
+    const bool first = (c1 - p).norm() <= (c2 - p).norm();
+    const Eigen::Vector3d expect = first ? c1 : c2;
+    const ClosestPoints cp = query.query(poses.data(), p);
+    EXPECT_NEAR(cp.distance, (expect - p).norm(), 1e-9);
+    EXPECT_NEAR((cp.robot - expect).norm(), 0.0, 1e-7) << trial;
+    EXPECT_NEAR((cp.obstacle - p).norm(), 0.0, 1e-9);
+  }
+}
+
+TEST(ClosestPoints, SphereWithRadiiMeasuresBetweenSurfaces) {
+  const std::vector<bis_body> bodies = {{BIS_SHAPE_SPHERE, 0.5}};
+  std::vector<bis_segment> poses = {
+      segment(Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(1, 2, 3))};
+  ClosestPointQuery query(bodies, poses, 0.25);
+  const ClosestPoints cp = query.query(poses.data(), Eigen::Vector3d(4, 6, 3));
+  EXPECT_NEAR(cp.distance, 5.0 - 0.75, 1e-12);
+  EXPECT_NEAR((cp.robot - Eigen::Vector3d(1.3, 2.4, 3)).norm(), 0, 1e-9);
+  EXPECT_NEAR((cp.obstacle - Eigen::Vector3d(3.85, 5.8, 3)).norm(), 0, 1e-9);
+}
+
+}  // namespace
+}  // namespace bis::host
