@@ -15,6 +15,7 @@ configure_file(build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.h @ONLY)
 
 add_library(bis_host STATIC
   analysis/frontier.cc
+  analysis/leaderboard_report.cc
   analysis/hybrid_score.cc
   analysis/method_analysis.cc
   analysis/method_points.cc
@@ -31,6 +32,7 @@ add_library(bis_host STATIC
   loader/params.cc
   loader/plugin_registry.cc
   metrics/episode_metrics.cc
+  results/fingerprint.cc
   results/provenance.cc
   run/run_plan.cc
   scenario/generator.cc

@@ -85,6 +85,13 @@ void print_json(const host::PluginRegistry& registry) {
   std::printf("\n  ]\n}\n");
 }
 
+// Six significant digits: readable ranges (pi shows as 3.14159).
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.6g", v);
+  return buf;
+}
+
 void print_text(const host::PluginRegistry& registry) {
   for (bis_kind kind : {BIS_KIND_ROBOT, BIS_KIND_CONTROLLER, BIS_KIND_AGENT}) {
     std::printf("%s plugins:\n", std::string(host::kind_name(kind)).c_str());
@@ -100,10 +107,10 @@ void print_text(const host::PluginRegistry& registry) {
         } else if (d.type == BIS_PARAM_BOOL) {
           range = "{true, false}";
         } else {
-          range = "[" + host::format_number(d.min_value) + ", " +
-                  host::format_number(d.max_value) + "]";
+          range = "[" + short_number(d.min_value) + ", " +
+                  short_number(d.max_value) + "]";
         }
-        std::string def = host::format_number(d.default_value);
+        std::string def = short_number(d.default_value);
         if (d.type == BIS_PARAM_CHOICE) {
           const auto c = host::choices_of(d);
           const auto idx = static_cast<size_t>(d.default_value);
@@ -111,7 +118,7 @@ void print_text(const host::PluginRegistry& registry) {
         } else if (d.type == BIS_PARAM_BOOL) {
           def = d.default_value != 0 ? "true" : "false";
         }
-        std::printf("      %-18s %-7s default %-16s %s  %s\n", d.name,
+        std::printf("      %-26s %-7s default %-16s %-22s %s\n", d.name,
                     host::type_name(d.type).c_str(), def.c_str(), range.c_str(),
                     d.doc ? d.doc : "");
       }

@@ -8,6 +8,7 @@
 #include "command.h"
 #include "experiment/experiment_plan.h"
 #include "io/proto_io.h"
+#include "results/fingerprint.h"
 #include "results/provenance.h"
 #include "summary.h"
 
@@ -15,7 +16,7 @@ DECLARE_string(plugins);
 DECLARE_string(out);
 DECLARE_bool(force);
 DECLARE_int32(jobs);
-DEFINE_string(experiment, "", "Experiment file (text format)");
+DECLARE_string(experiment);
 DEFINE_bool(quiet, false, "Print no summary table");
 
 namespace bis::tools {
@@ -27,10 +28,25 @@ int jobs_or_cores(int jobs) {
 }
 
 bis::v1::ResultFile sweep_experiment(const std::string& experiment,
-                                     const std::string& plugins, int jobs) {
+                                     const std::string& plugins, int jobs,
+                                     const std::string& reusable) {
   const auto t0 = std::chrono::steady_clock::now();
   auto registry = host::load_plugins(plugins);
   host::RunPlan plan = host::load_experiment(experiment, registry);
+  const std::string fingerprint = host::input_fingerprint(experiment, plan);
+  if (!reusable.empty() && std::filesystem::exists(reusable)) {
+    bis::v1::ResultFile old;
+    try {
+      host::read_proto(reusable, &old);
+    } catch (const std::exception&) {
+      old.Clear();  // unreadable: run again
+    }
+    if (old.provenance().input_fingerprint() == fingerprint) {
+      std::fprintf(stderr, "reusing %s (same inputs: %s)\n", reusable.c_str(),
+                   fingerprint.c_str());
+      return old;
+    }
+  }
   Progress progress("sweep " + plan.experiment);
   auto result = host::execute(
       plan, jobs, [&](size_t d, size_t n) { progress.update(d, n); });
@@ -41,6 +57,7 @@ bis::v1::ResultFile sweep_experiment(const std::string& experiment,
   host::fill_provenance(result.mutable_provenance(),
                         host::plugins_used(registry, result), jobs,
                         command_line(), wall);
+  result.mutable_provenance()->set_input_fingerprint(fingerprint);
   return result;
 }
 
@@ -61,7 +78,8 @@ int run_sweep(const std::vector<std::string>& args) {
       throw host::FileError(FLAGS_out +
                             ": already exists (pass --force to replace it)");
     const int jobs = jobs_or_cores(FLAGS_jobs);
-    const auto result = sweep_experiment(FLAGS_experiment, FLAGS_plugins, jobs);
+    const auto result =
+        sweep_experiment(FLAGS_experiment, FLAGS_plugins, jobs, "");
     host::write_proto(FLAGS_out, result, FLAGS_force);
     if (!FLAGS_quiet) print_summary(result, stdout);
     std::printf(

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "bis/result.pb.h"
+
 namespace bis::tools {
 
 /// A subcommand: `bis <name> [flags]`. Its flags are defined in `source`
@@ -27,11 +29,22 @@ int run_generate(const std::vector<std::string>& args);
 int run_diff(const std::vector<std::string>& args);
 int run_export(const std::vector<std::string>& args);
 int run_sweep(const std::vector<std::string>& args);
+int run_leaderboard(const std::vector<std::string>& args);
 
 /// Exit codes: 0 success, 1 a run that completed with a negative finding
 /// (e.g. differences), 2 bad input or usage.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitUsage = 2;
+
+/// `jobs`, or one per core when 0.
+int jobs_or_cores(int jobs);
+
+/// Plans and runs an experiment on `jobs` threads with a progress bar, and
+/// fills the provenance (with the input fingerprint). When `reusable` names
+/// a result file with the same input fingerprint, returns it instead.
+bis::v1::ResultFile sweep_experiment(const std::string& experiment,
+                                     const std::string& plugins, int jobs,
+                                     const std::string& reusable);
 
 /// The command line as typed, for provenance.
 std::string command_line();

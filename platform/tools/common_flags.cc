@@ -11,3 +11,6 @@ DEFINE_string(format, "",
 DEFINE_string(out, "", "Output file or folder");
 DEFINE_bool(force, false, "Replace an existing output");
 DEFINE_int32(jobs, 0, "Worker threads (0: one per core)");
+DEFINE_string(experiment, "",
+              "Experiment file (text format; leaderboard: default the bundled "
+              "paper experiment)");

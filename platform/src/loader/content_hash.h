@@ -12,6 +12,9 @@ namespace bis::host {
 /// build, it does not authenticate it.
 std::string content_hash(const std::filesystem::path& file);
 
+/// "sha1:<40 hex digits>" of a string's bytes.
+std::string content_hash_of_text(const std::string& text);
+
 }  // namespace bis::host
 
 #endif  // BIS_HOST_LOADER_CONTENT_HASH_H_
