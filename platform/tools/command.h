@@ -30,6 +30,7 @@ int run_diff(const std::vector<std::string>& args);
 int run_export(const std::vector<std::string>& args);
 int run_sweep(const std::vector<std::string>& args);
 int run_leaderboard(const std::vector<std::string>& args);
+int run_frontier(const std::vector<std::string>& args);
 
 /// Exit codes: 0 success, 1 a run that completed with a negative finding
 /// (e.g. differences), 2 bad input or usage.
