@@ -39,7 +39,12 @@ add_library(bis_host STATIC
   scenario/scenario_set.cc
   sim/agent.cc
   sim/episode.cc
-  sim/kalman_filter.cc)
+  sim/kalman_filter.cc
+  report/plot.cc
+  report/replay_page.cc
+  report/report_data.cc
+  report/report_page.cc
+  report/svg.cc)
 target_include_directories(bis_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(bis_host PUBLIC bis::sdk bis_proto Boost::filesystem

@@ -18,6 +18,8 @@ DEFINE_string(results, "results/paper.binpb",
               "written");
 DEFINE_string(markdown, "results/leaderboard.md",
               "Where to write the leaderboard in Markdown");
+DEFINE_string(report, "results/report.html",
+              "Where to write the HTML report with the figures (empty: none)");
 
 namespace bis::tools {
 
@@ -59,6 +61,8 @@ int run_leaderboard(const std::vector<std::string>& args) {
       host::write_proto(FLAGS_results, result, false);
     }
     host::write_text_file(FLAGS_markdown, markdown, true);
+    if (!FLAGS_report.empty())
+      write_experiment_report(result, experiment, FLAGS_plugins, FLAGS_report);
     std::printf(
         "Hybrid scores (max mean efficiency with < 0.05 collisions per "
         "episode) of %s: %d scenarios, %d configurations\n\n%s",
@@ -73,6 +77,8 @@ int run_leaderboard(const std::vector<std::string>& args) {
                     .c_str());
     std::printf("\nresult: %s\nleaderboard: %s\n", FLAGS_results.c_str(),
                 FLAGS_markdown.c_str());
+    if (!FLAGS_report.empty())
+      std::printf("report: %s\n", FLAGS_report.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bis leaderboard: %s\n", e.what());
     return kExitUsage;

@@ -30,6 +30,16 @@ int run_diff(const std::vector<std::string>& args);
 int run_export(const std::vector<std::string>& args);
 int run_sweep(const std::vector<std::string>& args);
 int run_leaderboard(const std::vector<std::string>& args);
+int run_report(const std::vector<std::string>& args);
+int run_replay(const std::vector<std::string>& args);
+
+/// Writes the HTML report of `result`, a sweep of `experiment` (whose
+/// scenarios the traced figures are re-simulated on), to `path`, replacing
+/// it; figures that cannot be made become notes in the page. Returns path.
+std::string write_experiment_report(const bis::v1::ResultFile& result,
+                                    const std::string& experiment,
+                                    const std::string& plugins,
+                                    const std::string& path);
 int run_frontier(const std::vector<std::string>& args);
 
 /// Exit codes: 0 success, 1 a run that completed with a negative finding

@@ -19,14 +19,21 @@ const std::vector<Command>& commands() {
        "bis sweep --experiment=FILE --out=FILE.binpb [--jobs=N] [--force] "
        "[--resume] [--isolate] [--episode_timeout=60s]",
        "tools/cmd_sweep.cc",
-       "plugins,out,force,jobs,experiment,isolate,episode_timeout",
-       &run_sweep},
+       "plugins,out,force,jobs,experiment,isolate,episode_timeout", &run_sweep},
       {"leaderboard",
        "the paper's hybrid-score table from a sweep of its experiment",
        "bis leaderboard [--experiment=FILE] [--results=FILE] "
-       "[--markdown=FILE] [--jobs=N] [--force]",
+       "[--markdown=FILE] [--report=FILE] [--jobs=N] [--force]",
        "tools/cmd_leaderboard.cc", "plugins,force,jobs,experiment",
        &run_leaderboard},
+      {"report", "an offline HTML page with the paper's figures for a result",
+       "bis report RESULT --out=DIR [--scenarios=DIR] [--trace_robot=NAME] "
+       "[--trace_methods=a,b] [--trace_scenario=NAME] [--force]",
+       "tools/cmd_report.cc", "plugins,out,force", &run_report},
+      {"replay", "an animated offline HTML view of one episode",
+       "bis replay RESULT --episode=K|SCENARIO [--configuration=N|ID] "
+       "--out=FILE.html [--scenarios=DIR] [--force]",
+       "tools/cmd_replay.cc", "plugins,out,force", &run_replay},
       {"frontier",
        "trade-off points, frontiers, hybrid scores and areas of a result",
        "bis frontier RESULT [--format=text|json]", "tools/cmd_frontier.cc",

@@ -1,0 +1,231 @@
+#include "report/plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "report/svg.h"
+
+namespace bis::host {
+namespace {
+
+using svg::num;
+
+constexpr double kLeft = 60, kTop = 30, kBottom = 46, kRight = 14;
+constexpr double kLegendWidth = 150;
+
+double tick_step(double lo, double hi, int max_ticks) {
+  const double raw = (hi - lo) / std::max(1, max_ticks);
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  for (const double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * mag >= raw) return m * mag;
+  return 10 * mag;
+}
+
+// The data range of every series (cells count with their extent), padded by
+// 4% and widened to whole tick steps so the frame sits on ticks.
+std::pair<double, double> auto_range(const Plot& plot, bool x_axis) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& s : plot.series) {
+    const double half = (x_axis ? s.cell_w : s.cell_h) / 2;
+    for (const auto& [x, y] : s.data) {
+      const double v = x_axis ? x : y;
+      if (!std::isfinite(v)) continue;
+      lo = std::min(lo, v - half);
+      hi = std::max(hi, v + half);
+    }
+  }
+  if (!std::isfinite(lo)) return {0, 1};
+  if (hi - lo < 1e-9) {
+    const double pad = std::max(1.0, std::abs(lo) * 0.1);
+    return {lo - pad, hi + pad};
+  }
+  // Padding never crosses zero: scores <= 0 and counts >= 0 keep their sign.
+  const double pad = (hi - lo) * 0.04;
+  lo = lo >= 0 ? std::max(0.0, lo - pad) : lo - pad;
+  hi = hi <= 0 ? std::min(0.0, hi + pad) : hi + pad;
+  const double step = tick_step(lo, hi, 6);
+  return {std::floor(lo / step) * step, std::ceil(hi / step) * step};
+}
+
+std::string tick_label(double v, double step) {
+  const int decimals =
+      step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
+  return num(v, std::max(0, decimals));
+}
+
+std::string swatch(const LegendItem& item, double x, double y) {
+  const std::string fill = "fill=\"" + svg::escape(item.color) +
+                           "\" fill-opacity=\"" + num(item.opacity) + "\"";
+  switch (item.kind) {
+    case SeriesKind::kPoints:
+      return svg::circle(x + 9, y, 3.5, fill);
+    case SeriesKind::kMarkers:
+      return svg::diamond(x + 9, y, 5, fill + " stroke=\"#000\"");
+    case SeriesKind::kCells:
+      return svg::rect(x + 3, y - 5, 12, 10, fill + " stroke=\"#999\"");
+    case SeriesKind::kLine:
+      break;
+  }
+  return svg::line(x, y, x + 18, y,
+                   "stroke=\"" + svg::escape(item.color) +
+                       "\" stroke-width=\"2.5\" stroke-opacity=\"" +
+                       num(item.opacity) + "\"");
+}
+
+}  // namespace
+
+std::vector<double> nice_ticks(double lo, double hi, int max_ticks) {
+  std::vector<double> ticks;
+  if (!(hi > lo)) return ticks;
+  const double step = tick_step(lo, hi, max_ticks);
+  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9;
+       v += step)
+    ticks.push_back(std::abs(v) < step * 1e-9 ? 0.0 : v);
+  return ticks;
+}
+
+std::string render_plot(const Plot& plot) {
+  const bool has_legend = !plot.legend.empty();
+  const double right = kRight + (has_legend ? kLegendWidth : 0);
+  const double pw = plot.width - kLeft - right;
+  const double ph = plot.height - kTop - kBottom;
+  auto [x0, x1] = plot.x_range ? *plot.x_range : auto_range(plot, true);
+  auto [y0, y1] = plot.y_range ? *plot.y_range : auto_range(plot, false);
+  if (plot.equal_aspect) {
+    // Widen the axis with the larger scale so both have the smaller one.
+    const double sx = pw / (x1 - x0), sy = ph / (y1 - y0);
+    if (sx < sy) {
+      const double extra = ph / sx - (y1 - y0);
+      y0 -= extra / 2;
+      y1 += extra / 2;
+    } else {
+      const double extra = pw / sy - (x1 - x0);
+      x0 -= extra / 2;
+      x1 += extra / 2;
+    }
+  }
+  const auto sx = [&](double x) { return kLeft + (x - x0) / (x1 - x0) * pw; };
+  const auto sy = [&](double y) { return kTop + (y1 - y) / (y1 - y0) * ph; };
+
+  std::string out = "<svg class=\"plot\" xmlns=\"http://www.w3.org/2000/svg\"";
+  if (!plot.id.empty()) out += " id=\"" + svg::escape(plot.id) + "\"";
+  out += " width=\"" + num(plot.width) + "\" height=\"" + num(plot.height) +
+         "\" viewBox=\"0 0 " + num(plot.width) + " " + num(plot.height) +
+         "\" data-title=\"" + svg::escape(plot.title) + "\">";
+  out += svg::text(kLeft + pw / 2, 18, plot.title,
+                   "class=\"title\" text-anchor=\"middle\" font-size=\"14\" "
+                   "font-weight=\"bold\"");
+  out += svg::rect(kLeft, kTop, pw, ph,
+                   "class=\"frame\" fill=\"#fff\" stroke=\"#999\"");
+
+  // Axes: grid lines, ticks, tick labels and the axis label.
+  const auto xt = nice_ticks(x0, x1, 7), yt = nice_ticks(y0, y1, 6);
+  const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1;
+  const double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;
+  out += "<g class=\"axis x\" data-ticks=\"" + std::to_string(xt.size()) +
+         "\" font-size=\"11\">";
+  out += svg::line(kLeft, kTop + ph, kLeft + pw, kTop + ph, "stroke=\"#333\"");
+  for (const double v : xt) {
+    out += svg::line(sx(v), kTop, sx(v), kTop + ph,
+                     "class=\"grid\" stroke=\"#eee\"");
+    out += svg::line(sx(v), kTop + ph, sx(v), kTop + ph + 4, "stroke=\"#333\"");
+    out += svg::text(sx(v), kTop + ph + 16, tick_label(v, xstep),
+                     "class=\"tick\" text-anchor=\"middle\"");
+  }
+  out += svg::text(kLeft + pw / 2, plot.height - 8, plot.x_label,
+                   "class=\"axis-label\" text-anchor=\"middle\" "
+                   "font-size=\"12\"");
+  out += "</g><g class=\"axis y\" data-ticks=\"" + std::to_string(yt.size()) +
+         "\" font-size=\"11\">";
+  out += svg::line(kLeft, kTop, kLeft, kTop + ph, "stroke=\"#333\"");
+  for (const double v : yt) {
+    out += svg::line(kLeft, sy(v), kLeft + pw, sy(v),
+                     "class=\"grid\" stroke=\"#eee\"");
+    out += svg::line(kLeft - 4, sy(v), kLeft, sy(v), "stroke=\"#333\"");
+    out += svg::text(kLeft - 6, sy(v) + 4, tick_label(v, ystep),
+                     "class=\"tick\" text-anchor=\"end\"");
+  }
+  out +=
+      "<text class=\"axis-label\" text-anchor=\"middle\" font-size=\"12\" "
+      "transform=\"translate(14," +
+      num(kTop + ph / 2) + ") rotate(-90)\">" + svg::escape(plot.y_label) +
+      "</text></g>";
+
+  for (const auto& s : plot.series) {
+    const std::string color = svg::escape(s.color);
+    out += "<g class=\"series " + svg::escape(s.role) + "\" data-name=\"" +
+           svg::escape(s.name) + "\" data-count=\"" +
+           std::to_string(s.data.size()) + "\">";
+    const auto tip = [&](size_t i) {
+      return i < s.tooltips.size()
+                 ? "<title>" + svg::escape(s.tooltips[i]) + "</title>"
+                 : std::string();
+    };
+    switch (s.kind) {
+      case SeriesKind::kLine: {
+        svg::Points pts;
+        for (const auto& [x, y] : s.data) pts.emplace_back(sx(x), sy(y));
+        out += svg::polyline(pts, "stroke=\"" + color + "\" stroke-width=\"" +
+                                      num(s.width) + "\" stroke-opacity=\"" +
+                                      num(s.opacity) +
+                                      "\" stroke-linejoin=\"round\"");
+        break;
+      }
+      case SeriesKind::kPoints:
+        for (size_t i = 0; i < s.data.size(); ++i) {
+          const std::string attrs =
+              "fill=\"" + color + "\" fill-opacity=\"" + num(s.opacity) + "\"";
+          if (i < s.tooltips.size()) {
+            out += "<circle cx=\"" + num(sx(s.data[i].first)) + "\" cy=\"" +
+                   num(sy(s.data[i].second)) + "\" r=\"" + num(s.width) +
+                   "\" " + attrs + ">" + tip(i) + "</circle>";
+          } else {
+            out += svg::circle(sx(s.data[i].first), sy(s.data[i].second),
+                               s.width, attrs);
+          }
+        }
+        break;
+      case SeriesKind::kMarkers:
+        for (size_t i = 0; i < s.data.size(); ++i) {
+          out +=
+              "<g>" +
+              svg::diamond(sx(s.data[i].first), sy(s.data[i].second), s.width,
+                           "fill=\"" + color +
+                               "\" stroke=\"#000\" stroke-width=\"1.2\"") +
+              tip(i) + "</g>";
+        }
+        break;
+      case SeriesKind::kCells: {
+        const double w = s.cell_w / (x1 - x0) * pw;
+        const double h = s.cell_h / (y1 - y0) * ph;
+        for (size_t i = 0; i < s.data.size(); ++i) {
+          const std::string fill =
+              i < s.cell_colors.size() ? s.cell_colors[i] : s.color;
+          out += svg::rect(sx(s.data[i].first) - w / 2,
+                           sy(s.data[i].second) - h / 2, w + 0.3, h + 0.3,
+                           "fill=\"" + svg::escape(fill) + "\"");
+        }
+        break;
+      }
+    }
+    out += "</g>";
+  }
+
+  if (has_legend) {
+    out += "<g class=\"legend\" data-count=\"" +
+           std::to_string(plot.legend.size()) + "\" font-size=\"11\">";
+    const double lx = kLeft + pw + 12;
+    double ly = kTop + 8;
+    for (const auto& item : plot.legend) {
+      out += swatch(item, lx, ly);
+      out += svg::text(lx + 24, ly + 4, item.label, "");
+      ly += 17;
+    }
+    out += "</g>";
+  }
+  out += "</svg>";
+  return out;
+}
+
+}  // namespace bis::host

@@ -1,0 +1,125 @@
+// What the report and the replay need beyond a result file: episodes
+// re-simulated with their traces (result files of sweeps carry none) and
+// each method's safety correction over the (d, d_dot) plane of a ball model.
+#ifndef BIS_HOST_REPORT_REPORT_DATA_H_
+#define BIS_HOST_REPORT_REPORT_DATA_H_
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "analysis/method_analysis.h"
+#include "bis/result.pb.h"
+#include "loader/plugin_registry.h"
+#include "run/run_plan.h"
+#include "scenario/scenario_set.h"
+
+namespace bis::host {
+
+/// The configuration of a result file as a runnable spec: plugins looked up
+/// in `registry`, parameters re-checked. Throws AnalysisError when the
+/// rebuilt id differs from the stored one (the seed derives from the id,
+/// so the episode would not be the one that was swept), LoadError or
+/// ParamError when a plugin or parameter is unknown.
+ConfigSpec config_spec(const bis::v1::Configuration& configuration,
+                       const PluginRegistry& registry);
+
+/// The scenario folder a result most likely came from: `bundled`/<its
+/// experiment name> when that folder exists (the bundled experiments name
+/// their folder after themselves), else `bundled`/paper.
+std::filesystem::path default_scenarios_dir(
+    const bis::v1::ResultFile& result, const std::filesystem::path& bundled);
+
+/// The scenario called `name` from a file or folder; throws FileError
+/// naming the folder when there is none.
+LoadedScenario find_scenario(const std::filesystem::path& where,
+                             const std::string& name);
+
+/// Runs configuration `configuration` of `result` on `scenario` again with
+/// the result's options and tracing on. Seeds derive from the scenario and
+/// the configuration id only, so with the same binary, plugins and scenario
+/// file the episode equals the stored one plus its trace.
+bis::v1::Episode resimulate(const bis::v1::ResultFile& result,
+                            int configuration, const LoadedScenario& scenario,
+                            const PluginRegistry& registry);
+
+/// The stored episode of (configuration, scenario), or nullptr.
+const bis::v1::Episode* find_episode(const bis::v1::ResultFile& result,
+                                     int configuration,
+                                     const std::string& scenario);
+
+/// The configuration that stands for a method in the figures: its
+/// hybrid-score configuration, else its safest frontier vertex, else its
+/// first point; -1 when it has no points.
+int representative_configuration(const MethodAnalysis& method);
+
+/// Which episode and methods the report traces.
+struct ReportSelection {
+  /// Robot model of the profiles and paths; empty: the first ball model
+  /// of the result, else its first robot.
+  std::string robot;
+  /// Methods (controller labels) of the profiles; the first two are drawn
+  /// side by side. Empty: sma and sss when both ran (the paper's
+  /// comparison), else the robot's first two methods.
+  std::vector<std::string> methods;
+  /// Scenario name; empty: the result's first scenario.
+  std::string scenario;
+  /// Where to find it (file or folder).
+  std::filesystem::path scenarios;
+  /// When true, a failure to re-simulate becomes a note in the report
+  /// instead of an exception (bis leaderboard must not fail for it).
+  bool best_effort = false;
+};
+
+/// A re-simulated episode of one method.
+struct TracedEpisode {
+  std::string method;
+  int configuration = -1;
+  bis::v1::Episode episode;
+  /// Its metrics equal the stored episode's (false: inputs changed since).
+  bool matches_result = false;
+};
+
+/// The safety correction of one method over a (d, d_dot) grid.
+struct PhaseField {
+  std::string method;
+  std::string robot;
+  int configuration = -1;        // index into ResultFile.configurations
+  std::vector<double> d, d_dot;  // cell centres, m and m/s
+  /// (u - u0) . e for u0 = 0, e the unit vector from the human to the
+  /// robot (> 0 pushes the robot away), m/s^2; [j * d.size() + i] for
+  /// d_dot[j], d[i].
+  std::vector<double> correction;
+  double u_max = 1;  // largest control bound, for the colour scale
+};
+
+struct ReportData {
+  std::vector<RobotAnalysis> robots;
+  std::string robot;           // of the traced episodes
+  std::string scenario;        // of the traced episodes
+  double frame_period = 0.05;  // s, of that scenario
+  std::vector<TracedEpisode> episodes;
+  std::vector<PhaseField> phases;
+  /// Why a figure is missing or may differ, one sentence each.
+  std::vector<std::string> notes;
+};
+
+/// Analyses `result`, re-simulates the selected episodes and evaluates the
+/// phase fields (each method of the result's first ball model, at its
+/// representative configuration). Throws AnalysisError (bad selection),
+/// FileError, LoadError or ParamError unless selection.best_effort.
+ReportData collect_report_data(const bis::v1::ResultFile& result,
+                               const ReportSelection& selection,
+                               const PluginRegistry& registry);
+
+/// The phase field of `config` (a ball model: state (p, v), control the
+/// acceleration) on `d_count` x `rate_count` cells of d in (0, d_max],
+/// d_dot in [-rate_max, rate_max]. Each cell calls a fresh controller
+/// instance once, with the robot on the x axis at distance d moving at
+/// d_dot, the human static at the origin, and u0 = 0.
+PhaseField phase_field(const ConfigSpec& config, double dt, double d_max,
+                       double rate_max, int d_count, int rate_count);
+
+}  // namespace bis::host
+
+#endif  // BIS_HOST_REPORT_REPORT_DATA_H_

@@ -1,0 +1,360 @@
+#include "report/report_page.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "analysis/leaderboard_report.h"
+#include "analysis/score_table.h"
+#include "loader/params.h"
+#include "report/plot.h"
+#include "report/svg.h"
+#include "sim/random_stream.h"
+
+namespace bis::host {
+namespace {
+
+using svg::escape;
+using svg::num;
+
+constexpr const char* kHumanColor = "#e67e22";
+
+const char* kStyle = R"(<style>
+body{font-family:system-ui,-apple-system,"Segoe UI",Helvetica,Arial,sans-serif;
+margin:24px;color:#222;max-width:1500px}
+h1{font-size:22px}h2{font-size:18px;margin-top:32px;border-bottom:1px solid #ddd}
+.figures{display:flex;flex-wrap:wrap;gap:12px}
+figure{margin:0}figcaption{font-size:12px;color:#555;max-width:560px}
+table{border-collapse:collapse;margin:8px 0 16px}
+th,td{border:1px solid #ccc;padding:3px 10px;text-align:right}
+th{background:#f4f4f4}td.best{font-weight:bold}td.second{text-decoration:underline}
+.meta{color:#555;font-size:13px}.notes li{color:#a04000}
+</style>)";
+
+std::pair<double, double> union_range(std::pair<double, double> a,
+                                      std::pair<double, double> b) {
+  return {std::min(a.first, b.first), std::max(a.second, b.second)};
+}
+
+// The trade-off plot of one robot model, as the paper draws it.
+std::string tradeoff_plot(const bis::v1::ResultFile& result,
+                          const RobotAnalysis& robot) {
+  Plot plot;
+  plot.id = "tradeoff-" + robot.robot;
+  plot.title = robot.robot;
+  plot.x_label = "safety score (closer to 0 is safer)";
+  plot.y_label = "efficiency (goals per episode)";
+  plot.width = 600;
+  plot.height = 380;
+  for (const auto& m : robot.methods) {
+    if (m.points.empty()) continue;
+    const std::string color = method_color(m.controller_label);
+    Series points{.name = m.controller_label,
+                  .role = "points",
+                  .kind = SeriesKind::kPoints,
+                  .color = color,
+                  .opacity = 0.28,
+                  .width = 2.6};
+    for (const auto& p : m.points) {
+      points.data.emplace_back(p.safety, p.efficiency);
+      points.tooltips.push_back(result.configurations(p.configuration).id() +
+                                ": safety " + num(p.safety, 3) +
+                                ", efficiency " + num(p.efficiency, 3) +
+                                ", collisions " + num(p.collisions, 3));
+    }
+    Series frontier{.name = m.controller_label,
+                    .role = "frontier",
+                    .kind = SeriesKind::kLine,
+                    .color = color,
+                    .width = 2.6};
+    for (const auto& p : m.frontier)
+      frontier.data.emplace_back(p.safety, p.efficiency);
+    plot.series.push_back(std::move(points));
+    plot.series.push_back(std::move(frontier));
+    plot.legend.push_back({m.controller_label, color, SeriesKind::kLine, 1});
+  }
+  // The hybrid-score markers go on top of every curve.
+  for (const auto& m : robot.methods) {
+    if (!m.hybrid.value) continue;
+    const auto& p = *std::find_if(
+        m.points.begin(), m.points.end(), [&](const TradeoffPoint& t) {
+          return t.configuration == m.hybrid.configuration;
+        });
+    plot.series.push_back(
+        {.name = m.controller_label,
+         .role = "hybrid",
+         .kind = SeriesKind::kMarkers,
+         .color = method_color(m.controller_label),
+         .width = 6,
+         .data = {{p.safety, p.efficiency}},
+         .tooltips = {"hybrid score of " + m.controller_label + ": " +
+                      num(*m.hybrid.value, 3) + " (" +
+                      result.configurations(p.configuration).id() + ")"}});
+  }
+  plot.legend.push_back({"configuration", "#555", SeriesKind::kPoints, 0.4});
+  plot.legend.push_back({"frontier", "#555", SeriesKind::kLine, 1});
+  plot.legend.push_back({"hybrid score", "#fff", SeriesKind::kMarkers, 1});
+  return render_plot(plot);
+}
+
+std::string score_cell(const std::optional<double>& v, Rank rank,
+                       const std::string& tooltip) {
+  const char* cls = rank == Rank::kBest     ? " class=\"best\""
+                    : rank == Rank::kSecond ? " class=\"second\""
+                                            : "";
+  return std::string("<td") + cls + " title=\"" + escape(tooltip) + "\">" +
+         (v ? num(*v, 3) : "null") + "</td>";
+}
+
+// Methods as rows and models as columns, like the paper's Table I.
+std::string score_table_html(const bis::v1::ResultFile& result,
+                             const std::vector<RobotAnalysis>& robots,
+                             HybridRule rule, const std::string& id) {
+  const ScoreTable table = hybrid_score_table(robots, rule);
+  const auto ranks = rank_table(table);
+  std::string out = "<table class=\"scores\" id=\"" + id + "\"><tr><th></th>";
+  for (const auto& model : table.models)
+    out += "<th>" + escape(model) + "</th>";
+  out += "</tr>";
+  for (const size_t c : method_display_order(table)) {
+    const std::string& method = table.methods[c];
+    out += "<tr><th>" + escape(method) + "</th>";
+    for (size_t r = 0; r < table.models.size(); ++r) {
+      std::string tooltip;
+      for (const auto& m : robots[r].methods) {
+        const HybridScore& s = rule == HybridRule::kBis ? m.hybrid : m.strict;
+        if (m.controller_label == method && s.value)
+          tooltip = result.configurations(s.configuration).id();
+      }
+      out += score_cell(table.scores[r][c], ranks[r][c], tooltip);
+    }
+    out += "</tr>";
+  }
+  return out + "</table>";
+}
+
+// One column of a trace over time, for every traced episode.
+std::string profile_plot(const ReportData& data, const std::string& id,
+                         const std::string& title, const std::string& y_label,
+                         bool rate) {
+  Plot plot;
+  plot.id = id;
+  plot.title = title;
+  plot.x_label = "time (s)";
+  plot.y_label = y_label;
+  plot.width = 600;
+  plot.height = 320;
+  for (const auto& t : data.episodes) {
+    const auto& trace = t.episode.trace();
+    const auto& column = rate ? trace.distance_rate() : trace.distance();
+    Series s{.name = t.method,
+             .role = "profile",
+             .kind = SeriesKind::kLine,
+             .color = method_color(t.method),
+             .width = 1.6};
+    for (int f = 0; f < column.size(); ++f)
+      s.data.emplace_back(f * data.frame_period, column[f]);
+    plot.series.push_back(std::move(s));
+    plot.legend.push_back({t.method, method_color(t.method)});
+  }
+  return render_plot(plot);
+}
+
+// The robot's end-effector path and the human's, seen from above.
+Plot top_view(const TracedEpisode& t, const std::string& robot) {
+  const auto& trace = t.episode.trace();
+  Plot plot;
+  plot.id = "paths-" + t.method;
+  plot.title = t.method + " on " + robot;
+  plot.x_label = "x (m)";
+  plot.y_label = "y (m)";
+  plot.width = 520;
+  plot.height = 440;
+  plot.equal_aspect = true;
+  Series human{.name = "human",
+               .role = "path human",
+               .kind = SeriesKind::kLine,
+               .color = kHumanColor,
+               .width = 1.6};
+  for (uint32_t f = 0; f < trace.frame_count(); ++f)
+    human.data.emplace_back(trace.human_state(6 * f),
+                            trace.human_state(6 * f + 1));
+  Series path{.name = t.method,
+              .role = "path robot",
+              .kind = SeriesKind::kLine,
+              .color = method_color(t.method),
+              .width = 2};
+  for (uint32_t f = 0; f < trace.frame_count(); ++f)
+    path.data.emplace_back(trace.end_effector(3 * f),
+                           trace.end_effector(3 * f + 1));
+  // Each goal once, in the order the robot had it.
+  Series goals{.name = "goals",
+               .role = "goals",
+               .kind = SeriesKind::kPoints,
+               .color = "#222",
+               .opacity = 0.8,
+               .width = 4};
+  for (uint32_t f = 0; f < trace.frame_count(); ++f) {
+    const std::pair<double, double> g{trace.robot_goal(3 * f),
+                                      trace.robot_goal(3 * f + 1)};
+    if (std::find(goals.data.begin(), goals.data.end(), g) == goals.data.end())
+      goals.data.push_back(g);
+  }
+  plot.series = {std::move(human), std::move(path), std::move(goals)};
+  plot.legend = {{"robot (end effector)", method_color(t.method)},
+                 {"human", kHumanColor},
+                 {"robot goals", "#222", SeriesKind::kPoints, 0.8}};
+  return plot;
+}
+
+std::string blend(double v) {
+  // White at 0, red for a push away, blue for a pull closer.
+  const double a = std::clamp(std::abs(v), 0.0, 1.0);
+  const int base[3] = {255, 255, 255};
+  const int red[3] = {192, 40, 30}, blue[3] = {40, 90, 200};
+  const int* to = v >= 0 ? red : blue;
+  char buf[8];
+  int c[3];
+  for (int i = 0; i < 3; ++i)
+    c[i] = static_cast<int>(std::lround(base[i] + (to[i] - base[i]) * a));
+  std::snprintf(buf, sizeof(buf), "#%02x%02x%02x", c[0], c[1], c[2]);
+  return buf;
+}
+
+std::string phase_plot(const bis::v1::ResultFile& result,
+                       const PhaseField& field) {
+  Plot plot;
+  plot.id = "phase-" + field.method;
+  plot.title = field.method;
+  plot.x_label = "d (m)";
+  plot.y_label = "d_dot (m/s)";
+  plot.width = 440;
+  plot.height = 300;
+  Series cells{
+      .name = field.method,
+      .role = "field",
+      .kind = SeriesKind::kCells,
+      .cell_w = field.d.size() > 1 ? field.d[1] - field.d[0] : 1,
+      .cell_h = field.d_dot.size() > 1 ? field.d_dot[1] - field.d_dot[0] : 1};
+  for (size_t j = 0; j < field.d_dot.size(); ++j)
+    for (size_t i = 0; i < field.d.size(); ++i) {
+      const double c = field.correction[j * field.d.size() + i];
+      cells.data.emplace_back(field.d[i], field.d_dot[j]);
+      cells.cell_colors.push_back(blend(c / field.u_max));
+    }
+  plot.x_range = std::pair{0.0, field.d.back() + cells.cell_w / 2};
+  plot.y_range = std::pair{field.d_dot.front() - cells.cell_h / 2,
+                           field.d_dot.back() + cells.cell_h / 2};
+  plot.series.push_back(std::move(cells));
+  plot.legend = {{"push away (u_max)", blend(1), SeriesKind::kCells},
+                 {"half", blend(0.5), SeriesKind::kCells},
+                 {"no correction", "#fff", SeriesKind::kCells},
+                 {"pull closer", blend(-1), SeriesKind::kCells}};
+  return "<figure>" + render_plot(plot) + "<figcaption>" +
+         escape(result.configurations(field.configuration).id()) +
+         "</figcaption></figure>";
+}
+
+}  // namespace
+
+std::string method_color(const std::string& label) {
+  static const std::map<std::string, std::string> fixed = {
+      {"sss", "#27ae60"}, {"sma", "#2e6fd8"}, {"ssa", "#8e44ad"},
+      {"bfm", "#c0392b"}, {"pfm", "#d4a017"}, {"unified", "#16a5a5"},
+      {"none", "#7f8c8d"}};
+  static const char* palette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728",
+                                  "#9467bd", "#8c564b", "#e377c2", "#17becf"};
+  const auto it = fixed.find(label);
+  if (it != fixed.end()) return it->second;
+  return palette[hash64(label) % (sizeof(palette) / sizeof(palette[0]))];
+}
+
+std::string report_html(const bis::v1::ResultFile& result,
+                        const ReportData& data) {
+  const std::string name =
+      result.experiment().empty() ? "result" : result.experiment();
+  std::string out =
+      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+      "<title>bis report: " +
+      escape(name) + "</title>" + kStyle + "</head><body>\n";
+  out += "<h1>bis report: " + escape(name) + "</h1>";
+  out += "<p class=\"meta\">" + std::to_string(result.configurations_size()) +
+         " configurations on " + std::to_string(result.scenarios_size()) +
+         " scenarios; commit " + escape(result.provenance().git_commit()) +
+         ", " + escape(result.provenance().started_at()) + "</p>\n";
+
+  out +=
+      "<h2>Trade-off between safety and efficiency</h2>"
+      "<p class=\"meta\">Each faint dot is one configuration (mean over "
+      "its episodes), the bold line the method's upper-right frontier, "
+      "the diamond its hybrid-score configuration.</p>"
+      "<div class=\"figures\" id=\"tradeoff\">";
+  for (const auto& robot : data.robots) out += tradeoff_plot(result, robot);
+  out += "</div>\n";
+
+  out +=
+      "<h2>Hybrid scores</h2><p class=\"meta\">Largest mean efficiency "
+      "with fewer than 0.05 collisions per episode (best bold, second "
+      "underlined; hover for the configuration).</p>";
+  out += score_table_html(result, data.robots, HybridRule::kBis, "scores-bis");
+  out += "<p class=\"meta\">Strict variant: no collision at all.</p>";
+  out += score_table_html(result, data.robots, HybridRule::kStrict,
+                          "scores-strict");
+
+  if (!data.episodes.empty()) {
+    out += "<h2>Trajectory profile: " + escape(data.scenario) + " on " +
+           escape(data.robot) +
+           "</h2><p class=\"meta\">Each method at its "
+           "hybrid-score configuration, the same scenario and human "
+           "motion.</p><div class=\"figures\" id=\"profiles\">";
+    out += profile_plot(data, "profile-distance", "distance to the human",
+                        "d (m)", false);
+    out += profile_plot(data, "profile-rate", "relative speed", "d_dot (m/s)",
+                        true);
+    out += "</div><div class=\"figures\" id=\"paths\">";
+    std::vector<Plot> views;
+    for (size_t i = 0; i < data.episodes.size() && i < 2; ++i)
+      views.push_back(top_view(data.episodes[i], data.robot));
+    // Same extent on both sides, so the paths compare at a glance.
+    std::optional<std::pair<double, double>> xr, yr;
+    for (const auto& v : views)
+      for (const auto& s : v.series)
+        for (const auto& [x, y] : s.data) {
+          xr = xr ? union_range(*xr, {x, x}) : std::pair{x, x};
+          yr = yr ? union_range(*yr, {y, y}) : std::pair{y, y};
+        }
+    for (auto& v : views) {
+      if (xr && yr) {
+        const double px = std::max(0.5, (xr->second - xr->first) * 0.05);
+        const double py = std::max(0.5, (yr->second - yr->first) * 0.05);
+        v.x_range = std::pair{xr->first - px, xr->second + px};
+        v.y_range = std::pair{yr->first - py, yr->second + py};
+      }
+      out += render_plot(v);
+    }
+    out += "</div>\n";
+  }
+
+  if (!data.phases.empty()) {
+    out += "<h2>Phase graphs of the safe control (" +
+           escape(data.phases.front().robot) +
+           ")</h2><p class=\"meta\">The safety correction (u - u0) along the "
+           "direction from the human to the robot, for the robot at "
+           "distance d from a static human moving at d_dot along that line, "
+           "with u0 = 0; each method at its hybrid-score "
+           "configuration.</p><div class=\"figures\" id=\"phase\">";
+    for (const auto& field : data.phases) out += phase_plot(result, field);
+    out += "</div>\n";
+  }
+
+  if (!data.notes.empty()) {
+    out += "<h2>Notes</h2><ul class=\"notes\">";
+    for (const auto& n : data.notes) out += "<li>" + escape(n) + "</li>";
+    out += "</ul>\n";
+  }
+  out += "</body></html>\n";
+  return out;
+}
+
+}  // namespace bis::host

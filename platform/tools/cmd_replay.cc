@@ -1,0 +1,128 @@
+// bis replay: one episode as an animated, offline HTML page.
+#include <gflags/gflags.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+
+#include "command.h"
+#include "io/proto_io.h"
+#include "loader/plugin_registry.h"
+#include "report/replay_page.h"
+#include "report/report_data.h"
+
+DECLARE_string(plugins);
+DECLARE_string(out);
+DECLARE_bool(force);
+DECLARE_string(scenarios);
+DEFINE_string(episode, "0",
+              "The episode: its index in the result's episode list, or a "
+              "scenario name (then --configuration picks among them)");
+DEFINE_string(configuration, "",
+              "With a scenario name in --episode: the configuration's index "
+              "or id (default: the first with that scenario)");
+
+namespace bis::tools {
+namespace {
+
+bool is_index(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) {
+    return std::isdigit(c) != 0;
+  });
+}
+
+int find_configuration(const bis::v1::ResultFile& result,
+                       const std::string& key) {
+  if (is_index(key)) {
+    const int c = std::stoi(key);
+    if (c >= result.configurations_size())
+      throw host::AnalysisError(
+          "--configuration: index " + key + " out of range (the result has " +
+          std::to_string(result.configurations_size()) + ")");
+    return c;
+  }
+  for (int c = 0; c < result.configurations_size(); ++c)
+    if (result.configurations(c).id() == key) return c;
+  throw host::AnalysisError("--configuration: no configuration '" + key + "'");
+}
+
+const bis::v1::Episode& select_episode(const bis::v1::ResultFile& result) {
+  if (is_index(FLAGS_episode)) {
+    const size_t k = std::stoul(FLAGS_episode);
+    if (k >= static_cast<size_t>(result.episodes_size()))
+      throw host::AnalysisError("--episode: index " + FLAGS_episode +
+                                " out of range (the result has " +
+                                std::to_string(result.episodes_size()) +
+                                " episodes)");
+    return result.episodes(static_cast<int>(k));
+  }
+  const int wanted = FLAGS_configuration.empty()
+                         ? -1
+                         : find_configuration(result, FLAGS_configuration);
+  for (const auto& e : result.episodes())
+    if (e.scenario() == FLAGS_episode &&
+        (wanted < 0 || static_cast<int>(e.configuration()) == wanted))
+      return e;
+  throw host::AnalysisError("--episode: no episode of scenario '" +
+                            FLAGS_episode + "'" +
+                            (wanted < 0 ? "" : " with that configuration"));
+}
+
+}  // namespace
+
+int run_replay(const std::vector<std::string>& args) {
+  if (args.size() != 1 || FLAGS_out.empty()) {
+    std::fprintf(stderr,
+                 "bis replay: expected RESULT and --out=FILE.html "
+                 "(--episode picks the episode)\n");
+    return kExitUsage;
+  }
+  try {
+    bis::v1::ResultFile result;
+    host::read_proto(args[0], &result);
+    const bis::v1::Episode& stored = select_episode(result);
+    const int c = static_cast<int>(stored.configuration());
+    if (c >= result.configurations_size())
+      throw host::AnalysisError("episodes: configuration index " +
+                                std::to_string(c) + " out of range");
+    const auto registry = host::load_plugins(FLAGS_plugins);
+    const auto& configuration = result.configurations(c);
+    const host::ConfigSpec spec = host::config_spec(configuration, registry);
+    const std::filesystem::path where =
+        FLAGS_scenarios.empty()
+            ? host::default_scenarios_dir(result, bundled_scenarios_dir())
+            : std::filesystem::path(FLAGS_scenarios);
+    // The scenario gives the frame period; without a trace it is needed to
+    // run the episode again.
+    double dt = 0.05;
+    bis::v1::Episode traced;
+    const bis::v1::Episode* episode = &stored;
+    try {
+      const host::LoadedScenario scenario =
+          host::find_scenario(where, stored.scenario());
+      dt = scenario.scenario.frame_period();
+      if (!stored.has_trace()) {
+        traced = host::resimulate(result, c, scenario, registry);
+        episode = &traced;
+        std::fprintf(stderr, "re-simulated %s on %s with its trace\n",
+                     configuration.id().c_str(), stored.scenario().c_str());
+      }
+    } catch (const host::FileError&) {
+      if (!stored.has_trace()) throw;
+      std::fprintf(stderr,
+                   "note: scenario '%s' not found in %s; assuming %g s "
+                   "frames\n",
+                   stored.scenario().c_str(), where.c_str(), dt);
+    }
+    const auto data = host::replay_data(
+        spec, *episode, dt, configuration.id() + " on " + stored.scenario());
+    host::write_text_file(FLAGS_out, host::replay_html(data), FLAGS_force);
+    std::printf("replay: %s (%d frames)\n", FLAGS_out.c_str(), data.frames);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bis replay: %s\n", e.what());
+    return kExitUsage;
+  }
+  return kExitOk;
+}
+
+}  // namespace bis::tools
