@@ -13,6 +13,7 @@ packages=(
   libgflags-dev
   libgtest-dev libgmock-dev
   libbenchmark-dev
+  chromium
 )
 
 missing=()

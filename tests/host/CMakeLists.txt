@@ -37,4 +37,7 @@ foreach(t diff export)
   add_dependencies(host_${t}_test bis)
 endforeach()
 bis_add_host_test(host_sweep_test SOURCES sweep_test.cc)
+# The report and replay pages in headless Chromium (screenshots land in
+# tests/screenshots of the build folder).
+bis_add_host_test(host_report_test SOURCES report_test.cc)
 bis_add_host_test(host_episode_test SOURCES episode_test.cc)
