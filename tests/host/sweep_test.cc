@@ -35,7 +35,8 @@ TEST(Sweep, ContentIsBitIdenticalForOneAndTwoJobs) {
   EXPECT_EQ(one.episodes_size(), 55 * 4);
   EXPECT_EQ(serialize_deterministic(deterministic_content(one)),
             serialize_deterministic(deterministic_content(two)));
-  const auto d = run_bis("diff " + dir + "/jobs1.binpb " + dir + "/jobs2.binpb");
+  const auto d =
+      run_bis("diff " + dir + "/jobs1.binpb " + dir + "/jobs2.binpb");
   EXPECT_EQ(d.exit_code, 0) << d.output;
 }
 

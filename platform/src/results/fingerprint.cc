@@ -13,8 +13,7 @@ std::string input_fingerprint(const std::filesystem::path& experiment,
   std::string text = std::string("bis ") + BIS_VERSION + " " + BIS_GIT_COMMIT;
   // The host's own code (world loop, estimation, geometry) shapes results
   // as much as the plugins do.
-  text += "\nhost " +
-          content_hash(boost::dll::program_location().string());
+  text += "\nhost " + content_hash(boost::dll::program_location().string());
   text += "\nexperiment " + content_hash(experiment);
   for (const auto& s : plan.scenarios)
     text += "\nscenario " + content_hash(s.path);

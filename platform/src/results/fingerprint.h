@@ -11,8 +11,9 @@ namespace bis::host {
 
 /// "sha1:<hex>" over the experiment file's bytes, every scenario file's
 /// bytes, the content hash of the running binary and of every plugin the
-/// plan uses, and the platform's version and commit. Two runs with equal fingerprints compute the same
-/// result content, so a stored result can stand in for a new run.
+/// plan uses, and the platform's version and commit. Two runs with equal
+/// fingerprints compute the same result content, so a stored result can stand
+/// in for a new run.
 std::string input_fingerprint(const std::filesystem::path& experiment,
                               const RunPlan& plan);
 
