@@ -13,3 +13,5 @@ bis_add_gtest(controllers_methods_test
               LABELS controllers)
 bis_add_gtest(controllers_no_allocation_test SOURCES no_allocation_test.cc
               LABELS controllers)
+bis_add_gtest(controllers_wrapper_test SOURCES wrapper_boundary_test.cc
+              LABELS controllers)

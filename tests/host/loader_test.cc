@@ -144,6 +144,7 @@ TEST(Loader, LibraryStaysLoadedWhileAnInstanceLives) {
   pair.jacobian = jac;
   bis_control_input in{sizeof(in), 2, 1, 0.05, x, u0, f, g, lo, hi, 1, &pair};
   bis_control_output out{};
+  out.struct_size = sizeof(out);
   out.u = u;
   out.lg_phi = lg;
   instance->compute_control(in, out);

@@ -108,7 +108,11 @@ class Params {
     if (count_ > kMaxParams)
       throw Error(BIS_STATUS_INTERNAL, "too many params");
     for (uint32_t i = 0; i < count_; ++i) values_[i] = decls[i].default_value;
+    if (value_count > 0 && values == nullptr)
+      throw Error(BIS_STATUS_INVALID_ARGUMENT, "parameter values missing");
     for (uint32_t j = 0; j < value_count; ++j) {
+      if (values[j].name == nullptr)
+        throw Error(BIS_STATUS_INVALID_ARGUMENT, "parameter without a name");
       values_[index(values[j].name)] = values[j].value;
     }
   }
@@ -368,6 +372,17 @@ struct ControllerAdapter {
     return guarded(m, [&] {
       if (in == nullptr || out == nullptr || in->pair_count == 0)
         throw Error(BIS_STATUS_INVALID_ARGUMENT, "no input or no pairs");
+      // A host of an older minor version may pass shorter structs; this
+      // wrapper reads the 1.0 fields only.
+      if (in->struct_size < sizeof(bis_control_input) ||
+          out->struct_size < sizeof(bis_control_output))
+        throw Error(BIS_STATUS_INVALID_ARGUMENT, "input or output too small");
+      if (in->state_dim == 0 || in->control_dim == 0 ||
+          in->state_dim > static_cast<uint32_t>(kMaxDim) ||
+          in->control_dim > static_cast<uint32_t>(kMaxDim))
+        throw Error(
+            BIS_STATUS_INVALID_ARGUMENT,
+            "state or control dimension outside 1.." + std::to_string(kMaxDim));
       ControlInput input(*in);
       ControlOutput output(*out, input.control_dim());
       output.u = input.u0;
