@@ -34,7 +34,9 @@ add_library(bis_host STATIC
   metrics/episode_metrics.cc
   results/fingerprint.cc
   results/provenance.cc
+  run/journal.cc
   run/run_plan.cc
+  run/worker_pool.cc
   scenario/generator.cc
   scenario/scenario_set.cc
   sim/agent.cc

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "command.h"
+#include "execution.h"
 #include "io/proto_io.h"
 #include "loader/params.h"
 #include "loader/plugin_registry.h"
@@ -47,6 +48,11 @@ int run_run(const std::vector<std::string>& raw_args) {
   const auto t0 = std::chrono::steady_clock::now();
   if (FLAGS_out.empty()) FLAGS_out = "run.binpb";
   try {
+    const int jobs = FLAGS_jobs > 0
+                         ? FLAGS_jobs
+                         : static_cast<int>(std::max(
+                               1u, std::thread::hardware_concurrency()));
+    const host::ExecuteOptions exec = execution_options(FLAGS_plugins, jobs);
     auto registry = host::load_plugins(FLAGS_plugins);
     host::RunPlan plan;
     plan.options_message =
@@ -77,13 +83,9 @@ int run_run(const std::vector<std::string>& raw_args) {
     if (!FLAGS_force && std::filesystem::exists(FLAGS_out, ec))
       throw host::FileError(FLAGS_out +
                             ": already exists (pass --force to replace it)");
-    const int jobs = FLAGS_jobs > 0
-                         ? FLAGS_jobs
-                         : static_cast<int>(std::max(
-                               1u, std::thread::hardware_concurrency()));
     Progress progress("run");
     auto result = host::execute(
-        plan, jobs, [&](size_t d, size_t n) { progress.update(d, n); });
+        plan, exec, [&](size_t d, size_t n) { progress.update(d, n); });
     progress.finish();
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)

@@ -11,6 +11,13 @@ DEFINE_string(format, "",
 DEFINE_string(out, "", "Output file or folder");
 DEFINE_bool(force, false, "Replace an existing output");
 DEFINE_int32(jobs, 0, "Worker threads (0: one per core)");
+DEFINE_bool(isolate, false,
+            "Run each episode in a worker process, so a plugin that crashes "
+            "or hangs fails only its episode (CRASHED or TIMEOUT); default: "
+            "on when --plugins names libraries");
+DEFINE_string(episode_timeout, "60s",
+              "Wall-clock limit per episode with --isolate (e.g. 60s, 500ms, "
+              "2m); an episode over it is killed and stored as TIMEOUT");
 DEFINE_string(experiment, "",
               "Experiment file (text format; leaderboard: default the bundled "
               "paper experiment)");

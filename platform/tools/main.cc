@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "command.h"
+#include "run/worker_pool.h"
 
 namespace bis::tools {
 namespace {
@@ -90,6 +91,12 @@ std::vector<std::string> take_repeated_flag(std::vector<std::string>* args,
 
 int main(int argc, char** argv) {
   using namespace bis::tools;
+  // The hidden worker mode of isolated runs (run/worker_pool.h):
+  // `bis __episode_worker --plugins=LIST`, tasks on fd 3, episodes on fd 4.
+  if (argc == 3 && !std::strcmp(argv[1], bis::host::kWorkerArgument) &&
+      !std::strncmp(argv[2], "--plugins=", 10))
+    return bis::host::worker_main(argv[2] + 10, bis::host::kWorkerTaskFd,
+                                  bis::host::kWorkerEpisodeFd);
   for (int i = 0; i < argc; ++i) {
     if (i) g_command_line += " ";
     g_command_line += argv[i];

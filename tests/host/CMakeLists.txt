@@ -6,8 +6,9 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fixtures/plugins
 # bis_add_host_test(<name> SOURCES ...): linked with the host library, told
 # where the binary, the sources, the fixtures and a scratch folder are.
 function(bis_add_host_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
-  bis_add_gtest(${name} SOURCES ${ARG_SOURCES} LIBS bis_host)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LABELS" ${ARGN})
+  bis_add_gtest(${name} SOURCES ${ARG_SOURCES} LIBS bis_host
+                LABELS ${ARG_LABELS})
   target_compile_definitions(${name} PRIVATE
     BIS_BINARY="$<TARGET_FILE:bis>"
     BIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -37,6 +38,11 @@ foreach(t diff export)
   add_dependencies(host_${t}_test bis)
 endforeach()
 bis_add_host_test(host_sweep_test SOURCES sweep_test.cc)
+# Reliability: faulty plugins in one sweep, kill -9 and resume, malformed
+# inputs, plugin trust (ctest -L reliability).
+foreach(t fault journal malformed_input trust)
+  bis_add_host_test(host_${t}_test SOURCES ${t}_test.cc LABELS reliability)
+endforeach()
 # The report and replay pages in headless Chromium (screenshots land in
 # tests/screenshots of the build folder).
 bis_add_host_test(host_report_test SOURCES report_test.cc)

@@ -8,6 +8,10 @@ namespace {
 
 using Assignment = std::vector<std::pair<std::string, std::string>>;
 
+// Largest number of configurations an experiment may expand to: a guard
+// against grids that would exhaust memory (the paper's has 960).
+constexpr size_t kMaxConfigurations = 100000;
+
 // The cartesian product of a grid's axes as (name, text value) lists.
 std::vector<Assignment> expand(const bis::v1::PluginGrid& grid,
                                const std::string& where) {
@@ -23,6 +27,10 @@ std::vector<Assignment> expand(const bis::v1::PluginGrid& grid,
     if (values.empty())
       throw ParamError(field + " ('" + axis.name() +
                        "'): expected at least one value or choice");
+    if (points.size() * values.size() > kMaxConfigurations)
+      throw ParamError(field + " ('" + axis.name() +
+                       "'): expected a grid of at most " +
+                       std::to_string(kMaxConfigurations) + " points");
     std::vector<Assignment> next;
     for (const auto& p : points) {
       for (const auto& v : values) {
@@ -81,6 +89,11 @@ RunPlan plan_experiment(const bis::v1::Experiment& e,
       controllers.push_back(
           {p, resolve_params(*p, a, where), e.controllers(c).label()});
   }
+  if (robots.size() * controllers.size() > kMaxConfigurations)
+    throw FileError(file + ": robots x controllers: expected at most " +
+                    std::to_string(kMaxConfigurations) +
+                    " configurations, got " +
+                    std::to_string(robots.size() * controllers.size()));
   for (const auto& r : robots) {
     for (const auto& c : controllers) {
       ConfigSpec spec;
@@ -108,7 +121,7 @@ RunPlan plan_experiment(const bis::v1::Experiment& e,
   const std::filesystem::path scen =
       std::filesystem::path(e.scenarios()).is_absolute()
           ? std::filesystem::path(e.scenarios())
-          : path.parent_path() / e.scenarios();
+          : (path.parent_path() / e.scenarios()).lexically_normal();
   plan.scenarios = load_scenarios(scen, !plan.options.interactive);
   return plan;
 }

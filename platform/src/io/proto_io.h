@@ -27,6 +27,11 @@ bool is_binary_path(const std::filesystem::path& path);
 void read_proto(const std::filesystem::path& path,
                 google::protobuf::Message* message);
 
+/// Parses text-format `text` into `message` (cleared first); an error is
+/// reported as "<name>:line:column: message".
+void parse_text_proto(const std::string& text, const std::string& name,
+                      google::protobuf::Message* message);
+
 /// Writes `message` to `path` atomically: a temporary file in the same folder
 /// is written, flushed to disk and renamed, so a reader never sees half a
 /// file. Refuses to replace an existing file unless `overwrite`.

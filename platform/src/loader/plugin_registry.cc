@@ -1,10 +1,14 @@
 #include "loader/plugin_registry.h"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <cstring>
 #include <sstream>
 
@@ -81,7 +85,28 @@ void check_params(const std::filesystem::path& file,
   }
 }
 
+std::string octal_mode(mode_t mode) {
+  char buf[8];
+  std::snprintf(buf, sizeof(buf), "%04o", static_cast<unsigned>(mode & 07777));
+  return buf;
+}
+
 }  // namespace
+
+void check_trusted(const std::filesystem::path& path, bool folder) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) return;  // reported by the caller
+  const char* what = folder ? "plugin folder" : "plugin file";
+  const bool other_group = st.st_gid != ::getegid() && st.st_gid != 0;
+  if ((st.st_mode & S_IWOTH) || ((st.st_mode & S_IWGRP) && other_group))
+    throw LoadError(describe(path) + ": refused: " + what +
+                    " writable by other users (mode " + octal_mode(st.st_mode) +
+                    "; chmod go-w to trust it)");
+  if (st.st_uid != 0 && st.st_uid != ::geteuid())
+    throw LoadError(describe(path) + ": refused: " + what +
+                    " owned by another user (uid " + std::to_string(st.st_uid) +
+                    ")");
+}
 
 std::string_view kind_name(bis_kind kind) {
   switch (kind) {
@@ -100,6 +125,7 @@ void PluginRegistry::load_directory(const std::filesystem::path& dir) {
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec))
     throw LoadError(describe(dir) + ": plugin folder not found");
+  check_trusted(dir, true);
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.is_regular_file() && entry.path().extension() == ".so")
@@ -113,6 +139,11 @@ void PluginRegistry::load_library(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     throw LoadError(describe(file) + ": no such plugin file");
+  // Only files that no other user can change are loaded: the file itself
+  // and the folder it is in (after following links).
+  const auto real = std::filesystem::weakly_canonical(file, ec);
+  check_trusted(real.parent_path(), true);
+  check_trusted(real, false);
   auto library = std::make_shared<boost::dll::shared_library>();
   boost::system::error_code dll_ec;
   library->load(

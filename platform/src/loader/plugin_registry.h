@@ -62,6 +62,11 @@ class PluginRegistry {
   std::vector<Plugin> plugins_;
 };
 
+/// Refuses (LoadError naming the path) a plugin file or folder that users
+/// other than its owner can write (world-writable, or group-writable for a
+/// group other than ours) or that belongs to a user other than us or root.
+void check_trusted(const std::filesystem::path& path, bool folder);
+
 /// The folder of bundled plugins: <dir of the running
 /// binary>/../lib/bis/plugins.
 std::filesystem::path bundled_plugin_dir();

@@ -4,6 +4,7 @@
 #include <mutex>
 #include <thread>
 
+#include "run/worker_pool.h"
 #include "sim/random_stream.h"
 
 namespace bis::host {
@@ -63,18 +64,15 @@ void compute_aggregates(bis::v1::ResultFile* result) {
   }
 }
 
-bis::v1::ResultFile execute(const RunPlan& plan, int jobs,
-                            const ProgressFn& progress) {
+bis::v1::ResultFile result_skeleton(const RunPlan& plan) {
   bis::v1::ResultFile result;
   result.set_schema_version(1);
   result.set_experiment(plan.experiment);
   *result.mutable_options() = plan.options_message;
   for (const auto& s : plan.scenarios) result.add_scenarios(s.scenario.name());
-  std::vector<std::string> ids;
   for (const auto& c : plan.configs) {
     auto* cfg = result.add_configurations();
-    ids.push_back(configuration_id(c));
-    cfg->set_id(ids.back());
+    cfg->set_id(configuration_id(c));
     cfg->set_robot(std::string(c.robot->name()));
     copy_params(c.robot_params, cfg->mutable_robot_params());
     cfg->set_controller(std::string(c.controller->name()));
@@ -82,43 +80,80 @@ bis::v1::ResultFile execute(const RunPlan& plan, int jobs,
         c.label.empty() ? std::string(c.controller->name()) : c.label);
     copy_params(c.controller_params, cfg->mutable_controller_params());
   }
+  return result;
+}
+
+EpisodeRequest episode_request(const RunPlan& plan, size_t c, size_t s) {
+  const ConfigSpec& cfg = plan.configs.at(c);
+  EpisodeRequest req;
+  req.scenario = &plan.scenarios.at(s).scenario;
+  req.robot = cfg.robot;
+  req.robot_params = cfg.robot_params;
+  req.controller = cfg.controller;
+  req.controller_params = cfg.controller_params;
+  req.human = plan.human;
+  req.options = plan.options;
+  req.seed = episode_seed(req.scenario->seed(), configuration_id(cfg));
+  return req;
+}
+
+bis::v1::ResultFile execute(const RunPlan& plan, const ExecuteOptions& options,
+                            const ProgressFn& progress) {
+  bis::v1::ResultFile result = result_skeleton(plan);
   const size_t n_scen = plan.scenarios.size();
   const size_t total = plan.configs.size() * n_scen;
   std::vector<bis::v1::Episode> episodes(total);
-  std::atomic<size_t> next{0}, done{0};
-  std::mutex progress_mutex;
-  auto worker = [&] {
-    for (;;) {
-      const size_t k = next.fetch_add(1);
-      if (k >= total) return;
-      const size_t c = k / n_scen, s = k % n_scen;
-      const ConfigSpec& cfg = plan.configs[c];
-      EpisodeRequest req;
-      req.scenario = &plan.scenarios[s].scenario;
-      req.robot = cfg.robot;
-      req.robot_params = cfg.robot_params;
-      req.controller = cfg.controller;
-      req.controller_params = cfg.controller_params;
-      req.human = plan.human;
-      req.options = plan.options;
-      req.seed = episode_seed(req.scenario->seed(), ids[c]);
-      episodes[k] = run_episode(req);
-      episodes[k].set_configuration(static_cast<uint32_t>(c));
-      const size_t d = done.fetch_add(1) + 1;
-      if (progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        progress(d, total);
-      }
+  std::vector<size_t> todo;
+  for (size_t k = 0; k < total; ++k) {
+    auto it = options.finished.find(k);
+    if (it == options.finished.end()) {
+      todo.push_back(k);
+    } else {
+      episodes[k] = it->second;
     }
+  }
+  size_t done = total - todo.size();
+  std::mutex mutex;
+  // Stores one finished episode; called by one thread at a time.
+  auto finish = [&](size_t k, bis::v1::Episode episode) {
+    episode.set_configuration(static_cast<uint32_t>(k / n_scen));
+    episodes[k] = std::move(episode);
+    if (options.on_episode) options.on_episode(k, episodes[k]);
+    ++done;
+    if (progress) progress(done, total);
   };
-  const int threads = std::max(1, std::min<int>(jobs, static_cast<int>(total)));
-  std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  if (options.isolate && !todo.empty()) {
+    run_isolated(plan, todo, options, finish);
+  } else {
+    std::atomic<size_t> next{0};
+    auto worker = [&] {
+      for (;;) {
+        const size_t i = next.fetch_add(1);
+        if (i >= todo.size()) return;
+        const size_t k = todo[i];
+        bis::v1::Episode episode =
+            run_episode(episode_request(plan, k / n_scen, k % n_scen));
+        std::lock_guard<std::mutex> lock(mutex);
+        finish(k, std::move(episode));
+      }
+    };
+    const int threads =
+        std::max(1, std::min<int>(options.jobs, static_cast<int>(todo.size())));
+    std::vector<std::thread> pool;
+    for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+  }
   for (auto& e : episodes) *result.add_episodes() = std::move(e);
   compute_aggregates(&result);
   return result;
+}
+
+bis::v1::ResultFile execute(const RunPlan& plan, int jobs,
+                            const ProgressFn& progress) {
+  ExecuteOptions options;
+  options.jobs = jobs;
+  return execute(plan, options, progress);
 }
 
 HumanAgent default_human(const PluginRegistry& registry) {

@@ -2,8 +2,10 @@
 #ifndef BIS_HOST_RUN_RUN_PLAN_H_
 #define BIS_HOST_RUN_RUN_PLAN_H_
 
+#include <filesystem>
 #include <functional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "bis/result.pb.h"
@@ -40,12 +42,42 @@ std::string configuration_id(const ConfigSpec& config);
 /// Called after each finished episode with (done, total).
 using ProgressFn = std::function<void(size_t, size_t)>;
 
-/// Runs every (configuration, scenario) episode with `jobs` threads and
-/// returns the result file, episodes ordered by configuration then scenario
-/// so the content does not depend on `jobs`. Fills everything but the
+/// How `execute` runs the episodes.
+struct ExecuteOptions {
+  /// Worker threads, or worker processes when isolated.
+  int jobs = 1;
+  /// Runs each episode in a worker process (the `bis` binary in its hidden
+  /// worker mode) so a plugin that crashes or hangs costs only its episode:
+  /// CRASHED with the signal, or TIMEOUT after `episode_timeout` seconds.
+  bool isolate = false;
+  std::filesystem::path worker_binary;  // the `bis` binary
+  std::string plugins;                  // what workers load (--plugins)
+  double episode_timeout = 60;
+  /// Episodes already finished (e.g. from a journal), by index
+  /// (configuration * scenario count + scenario); they are not run again.
+  std::unordered_map<size_t, bis::v1::Episode> finished;
+  /// Called with (index, episode) after each episode that was run, one call
+  /// at a time.
+  std::function<void(size_t, const bis::v1::Episode&)> on_episode;
+};
+
+/// Runs every (configuration, scenario) episode and returns the result
+/// file, episodes ordered by configuration then scenario so the content
+/// does not depend on `jobs` or isolation. Fills everything but the
 /// provenance.
+bis::v1::ResultFile execute(const RunPlan& plan, const ExecuteOptions& options,
+                            const ProgressFn& progress);
+
+/// execute() on `jobs` threads in this process.
 bis::v1::ResultFile execute(const RunPlan& plan, int jobs,
                             const ProgressFn& progress);
+
+/// The result file without episodes and aggregates: experiment, options,
+/// scenario names and configurations.
+bis::v1::ResultFile result_skeleton(const RunPlan& plan);
+
+/// The request of episode (configuration `c`, scenario `s`) of a plan.
+EpisodeRequest episode_request(const RunPlan& plan, size_t c, size_t s);
 
 /// Recomputes the per-configuration means over OK episodes.
 void compute_aggregates(bis::v1::ResultFile* result);

@@ -1,0 +1,195 @@
+#include "run/journal.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <array>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "io/proto_io.h"
+
+namespace bis::host {
+namespace {
+
+constexpr char kMagic[] = "BISJOURNAL1\n";
+constexpr size_t kMagicSize = sizeof(kMagic) - 1;
+// Syncs are batched: at most one per this interval while appending.
+constexpr auto kSyncInterval = std::chrono::milliseconds(50);
+
+void put_u32(std::string* out, uint32_t v) {
+  for (int i = 0; i < 4; ++i) out->push_back(static_cast<char>(v >> (8 * i)));
+}
+
+uint32_t get_u32(const char* p) {
+  uint32_t v = 0;
+  for (int i = 0; i < 4; ++i)
+    v |= static_cast<uint32_t>(static_cast<unsigned char>(p[i])) << (8 * i);
+  return v;
+}
+
+void write_all(int fd, const std::string& data,
+               const std::filesystem::path& path) {
+  size_t done = 0;
+  while (done < data.size()) {
+    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw FileError(path.string() +
+                      ": cannot write: " + std::strerror(errno));
+    }
+    done += static_cast<size_t>(n);
+  }
+}
+
+void sync_dir(const std::filesystem::path& path) {
+  const auto dir =
+      path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+}
+
+}  // namespace
+
+uint32_t crc32(const std::string& data) {
+  static const auto table = [] {
+    std::array<uint32_t, 256> t{};
+    for (uint32_t i = 0; i < 256; ++i) {
+      uint32_t c = i;
+      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      t[i] = c;
+    }
+    return t;
+  }();
+  uint32_t c = 0xFFFFFFFFu;
+  for (unsigned char b : data) c = table[(c ^ b) & 0xFF] ^ (c >> 8);
+  return c ^ 0xFFFFFFFFu;
+}
+
+std::filesystem::path Journal::path_for(const std::filesystem::path& out) {
+  return out.string() + ".journal";
+}
+
+Journal::Journal(std::filesystem::path path, int fd)
+    : path_(std::move(path)),
+      fd_(fd),
+      last_sync_(std::chrono::steady_clock::now()) {}
+
+Journal::Journal(Journal&& other) noexcept
+    : path_(std::move(other.path_)),
+      fd_(other.fd_),
+      last_sync_(other.last_sync_) {
+  other.fd_ = -1;
+}
+
+Journal::~Journal() {
+  if (fd_ >= 0) {
+    ::fsync(fd_);
+    ::close(fd_);
+  }
+}
+
+Journal Journal::create(const std::filesystem::path& path,
+                        const std::string& fingerprint) {
+  const int fd =
+      ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw FileError(path.string() + ": cannot write: " + std::strerror(errno));
+  Journal j(path, fd);
+  std::string header(kMagic, kMagicSize);
+  put_u32(&header, static_cast<uint32_t>(fingerprint.size()));
+  header += fingerprint;
+  write_all(fd, header, path);
+  j.sync();
+  sync_dir(path);
+  return j;
+}
+
+Journal Journal::resume(
+    const std::filesystem::path& path, const std::string& fingerprint,
+    size_t total, std::unordered_map<size_t, bis::v1::Episode>* episodes) {
+  std::string data;
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw FileError(path.string() + ": cannot open for reading");
+    std::ostringstream buf;
+    buf << in.rdbuf();
+    data = buf.str();
+  }
+  if (data.size() < kMagicSize + 4 || data.compare(0, kMagicSize, kMagic) != 0)
+    throw FileError(path.string() +
+                    ": not a bis sweep journal (remove it, or pass --force "
+                    "without --resume to start over)");
+  const size_t fp_size = get_u32(data.data() + kMagicSize);
+  if (data.size() < kMagicSize + 4 + fp_size)
+    throw FileError(path.string() + ": truncated journal header (remove it)");
+  const std::string stored = data.substr(kMagicSize + 4, fp_size);
+  if (stored != fingerprint)
+    throw FileError(path.string() + ": journal of other inputs (fingerprint " +
+                    stored + ", these inputs have " + fingerprint +
+                    "); pass --force without --resume to start over");
+  size_t pos = kMagicSize + 4 + fp_size;
+  while (data.size() - pos >= 8) {
+    const size_t size = get_u32(data.data() + pos);
+    const uint32_t crc = get_u32(data.data() + pos + 4);
+    if (size < 4 || data.size() - pos - 8 < size) break;
+    const std::string payload = data.substr(pos + 8, size);
+    if (crc32(payload) != crc) break;
+    const size_t index = get_u32(payload.data());
+    bis::v1::Episode e;
+    if (index >= total ||
+        !e.ParseFromArray(payload.data() + 4, static_cast<int>(size - 4)))
+      break;
+    (*episodes)[index] = std::move(e);
+    pos += 8 + size;
+  }
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd < 0)
+    throw FileError(path.string() + ": cannot write: " + std::strerror(errno));
+  // Drops a record torn by the interruption; appends continue after the
+  // last intact one.
+  if (::ftruncate(fd, static_cast<off_t>(pos)) != 0 ||
+      ::lseek(fd, 0, SEEK_END) < 0) {
+    ::close(fd);
+    throw FileError(path.string() +
+                    ": cannot truncate: " + std::strerror(errno));
+  }
+  Journal j(path, fd);
+  j.sync();
+  return j;
+}
+
+void Journal::append(size_t index, const bis::v1::Episode& episode) {
+  std::string payload;
+  put_u32(&payload, static_cast<uint32_t>(index));
+  payload += serialize_deterministic(episode);
+  std::string record;
+  put_u32(&record, static_cast<uint32_t>(payload.size()));
+  put_u32(&record, crc32(payload));
+  record += payload;
+  write_all(fd_, record, path_);
+  if (std::chrono::steady_clock::now() - last_sync_ >= kSyncInterval) sync();
+}
+
+void Journal::sync() {
+  if (fd_ >= 0 && ::fdatasync(fd_) != 0)
+    throw FileError(path_.string() +
+                    ": cannot flush to disk: " + std::strerror(errno));
+  last_sync_ = std::chrono::steady_clock::now();
+}
+
+void Journal::remove() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  std::error_code ec;
+  std::filesystem::remove(path_, ec);
+  sync_dir(path_);
+}
+
+}  // namespace bis::host
