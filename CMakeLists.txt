@@ -5,6 +5,8 @@ project(bis VERSION 0.1.0 DESCRIPTION "Benchmark platform for safe control"
 option(BIS_BUILD_TESTS "Build the test suite" ON)
 option(BIS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(BIS_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# The libFuzzer target (fuzz/); clang only, in its own build folder.
+option(BIS_FUZZ "Build the fuzz target with libFuzzer, ASan and UBSan" OFF)
 # OFF builds only the SDK, the plugins and their SDK-level tests.
 option(BIS_BUILD_HOST "Build the host, the bis command and their tests" ON)
 
@@ -30,6 +32,14 @@ set(BIS_PLUGIN_INSTALL_DIR lib/bis/plugins)
 add_compile_options(-Wall -Wextra)
 if(BIS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(BIS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BIS_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -61,6 +71,9 @@ if(BIS_BUILD_HOST)
   add_subdirectory(platform)
 endif()
 add_subdirectory(plugins)
+if(BIS_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(BIS_BUILD_TESTS)
   enable_testing()

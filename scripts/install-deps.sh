@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   clang-format
+  clang libclang-rt-14-dev
   libeigen3-dev
   libboost-dev libboost-filesystem-dev
   libfcl-dev libccd-dev liboctomap-dev

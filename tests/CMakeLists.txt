@@ -30,6 +30,16 @@ add_test(NAME format.clang_format
           -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${PROJECT_SOURCE_DIR}/cmake/CheckFormat.cmake)
 
+# Fuzzing: fuzz/run_fuzz.sh builds the libFuzzer target in its own clang
+# configuration and runs a bounded number of inputs (ctest -L fuzz).
+find_program(BIS_CLANGXX clang++)
+if(BIS_BUILD_HOST AND BIS_CLANGXX AND NOT BIS_FUZZ)
+  add_test(NAME fuzz.inputs
+    COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run_fuzz.sh ${CMAKE_BINARY_DIR}/fuzz
+            20000 ${BIS_PLUGIN_OUTPUT_DIR})
+  set_tests_properties(fuzz.inputs PROPERTIES TIMEOUT 2400 LABELS fuzz)
+endif()
+
 # A third-party plugin project builds against the installed package and runs.
 if(BIS_BUILD_HOST)
   add_test(NAME example.out_of_tree_plugin

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer target in its own clang configuration and runs it for
+# a bounded number of inputs over the seed corpus (tests/fuzz/corpus and the
+# malformed fixtures).
+#   fuzz/run_fuzz.sh [BUILD_DIR] [RUNS] [PLUGIN_DIR]
+# BUILD_DIR defaults to build-fuzz, RUNS to 20000, PLUGIN_DIR (the bundled
+# plugins the experiments are checked against) to build/lib/bis/plugins.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${1:-$root/build-fuzz}
+runs=${2:-20000}
+plugins=${3:-$root/build/lib/bis/plugins}
+jobs=${BIS_FUZZ_BUILD_JOBS:-2}
+
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DBIS_FUZZ=ON \
+    -DBIS_BUILD_TESTS=OFF -DBIS_BUILD_BENCHMARKS=OFF >/dev/null
+fi
+cmake --build "$build" --target bis_fuzz_inputs -j "$jobs" >/dev/null
+
+corpus=$(mktemp -d)
+trap 'rm -rf "$corpus"' EXIT
+export BIS_FUZZ_PLUGIN_DIR=$plugins
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+"$build/bin/bis_fuzz_inputs" -runs="$runs" -max_len=8192 -timeout=10 \
+  -rss_limit_mb=2048 -print_final_stats=1 "$corpus" \
+  "$root/tests/fuzz/corpus" "$root/tests/fixtures/inputs/scenarios" \
+  "$root/tests/fixtures/inputs/experiments"
