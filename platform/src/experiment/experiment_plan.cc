@@ -1,6 +1,7 @@
 #include "experiment/experiment_plan.h"
 
 #include "io/proto_io.h"
+#include "loader/nearest_name.h"
 #include "loader/params.h"
 
 namespace bis::host {
@@ -25,10 +26,10 @@ std::vector<Assignment> expand(const bis::v1::PluginGrid& grid,
     for (double v : axis.values()) values.push_back(format_number(v));
     for (const auto& c : axis.choices()) values.push_back(c);
     if (values.empty())
-      throw ParamError(field + " ('" + axis.name() +
+      throw ParamError(field + " ('" + printable(axis.name()) +
                        "'): expected at least one value or choice");
     if (points.size() * values.size() > kMaxConfigurations)
-      throw ParamError(field + " ('" + axis.name() +
+      throw ParamError(field + " ('" + printable(axis.name()) +
                        "'): expected a grid of at most " +
                        std::to_string(kMaxConfigurations) + " points");
     std::vector<Assignment> next;
@@ -111,7 +112,7 @@ RunPlan plan_experiment(const bis::v1::Experiment& e,
     const std::string id = configuration_id(c);
     for (const auto& seen : ids) {
       if (seen == id)
-        throw FileError(file + ": configuration '" + id +
+        throw FileError(file + ": configuration '" + printable(id) +
                         "' appears twice (give controllers distinct labels "
                         "or grids)");
     }

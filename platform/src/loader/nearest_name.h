@@ -16,6 +16,23 @@ size_t edit_distance(std::string_view a, std::string_view b);
 std::string nearest_name(std::string_view name,
                          const std::vector<std::string>& candidates);
 
+/// `text` with control characters written as \xNN, so a name quoted in an
+/// error message cannot break its one line.
+inline std::string printable(std::string_view text) {
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (unsigned char c : text) {
+    if (c < 0x20 || c == 0x7f) {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
 }  // namespace bis::host
 
 #endif  // BIS_HOST_LOADER_NEAREST_NAME_H_

@@ -68,7 +68,8 @@ std::pair<std::string, std::string> split_assignment(
     const std::string& text, const std::string& origin) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw ParamError(origin + ": expected name=value, got '" + text + "'");
+    throw ParamError(origin + ": expected name=value, got '" + printable(text) +
+                     "'");
   return {text.substr(0, eq), text.substr(eq + 1)};
 }
 
@@ -92,14 +93,15 @@ ParamSet resolve_params(
     const std::string who = origin + ": " + std::string(kind_name(info.kind)) +
                             " '" + info.name + "'";
     if (index == info.param_count) {
-      std::string msg = who + " has no parameter '" + kv.first + "'";
+      std::string msg = who + " has no parameter '" + printable(kv.first) + "'";
       const std::string near = nearest_name(kv.first, names);
       if (!near.empty()) msg += "; did you mean '" + near + "'?";
       if (names.empty()) msg += " (it declares none)";
       throw ParamError(msg);
     }
     if (by_decl[index] != nullptr)
-      throw ParamError(who + " parameter '" + kv.first + "' given twice");
+      throw ParamError(who + " parameter '" + printable(kv.first) +
+                       "' given twice");
     by_decl[index] = &kv;
   }
   ParamSet out;
@@ -118,8 +120,8 @@ ParamSet resolve_params(
         if (choices[c] == text) index = static_cast<double>(c);
       }
       if (index < 0) {
-        std::string msg =
-            who + ": expected one of " + d.choices + ", got '" + text + "'";
+        std::string msg = who + ": expected one of " + d.choices + ", got '" +
+                          printable(text) + "'";
         const std::string near = nearest_name(text, choices);
         if (!near.empty()) msg += "; did you mean '" + near + "'?";
         throw ParamError(msg);
@@ -132,13 +134,14 @@ ParamSet resolve_params(
       } else if (text == "false" || text == "0") {
         entry.value = 0.0;
       } else {
-        throw ParamError(who + ": expected true or false, got '" + text + "'");
+        throw ParamError(who + ": expected true or false, got '" +
+                         printable(text) + "'");
       }
     } else {
       double v = 0;
       if (!parse_double(text, &v) || !std::isfinite(v))
-        throw ParamError(who + ": expected a finite number, got '" + text +
-                         "'");
+        throw ParamError(who + ": expected a finite number, got '" +
+                         printable(text) + "'");
       if (d.type == BIS_PARAM_INTEGER && v != std::floor(v))
         throw ParamError(who + ": expected an integer, got '" + text + "'");
       if (v < d.min_value || v > d.max_value)

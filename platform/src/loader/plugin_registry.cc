@@ -228,9 +228,9 @@ const Plugin& PluginRegistry::get(std::string_view name, bis_kind kind) const {
     if (q.kind() == kind) names.emplace_back(q.name());
   }
   std::string msg = "unknown " + std::string(kind_name(kind)) + " plugin '" +
-                    std::string(name) + "'";
+                    printable(name) + "'";
   if (p != nullptr)
-    msg += " ('" + std::string(name) + "' is a " +
+    msg += " ('" + printable(name) + "' is a " +
            std::string(kind_name(p->kind())) + ")";
   const std::string near = nearest_name(name, names);
   if (!near.empty()) msg += "; did you mean '" + near + "'?";
