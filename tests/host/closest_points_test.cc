@@ -1,4 +1,5 @@
-// FCL's closest points against the closed form for segments and points.
+// Closest points: FCL (the reference) against hand-written closed forms,
+// and the host's closed forms against FCL.
 #include "geometry/closest_points.h"
 
 #include <gtest/gtest.h>
@@ -38,7 +39,7 @@ TEST(ClosestPoints, TwoCapsulesMatchTheClosedForm) {
   const Eigen::Vector3d a0(0, 0, 0), d1(4.5, 0, 0), d2(0, 4.5, 0);
   std::vector<bis_segment> poses = {segment(a0, a0 + d1),
                                     segment(a0 + d1, a0 + d1 + d2)};
-  ClosestPointQuery query(bodies, poses, 0.0);
+  ClosestPointQuery query(bodies, poses, 0.0, ClosestPointMethod::kFcl);
   for (int trial = 0; trial < 200; ++trial) {
     // A random rigid placement: rotate both links, move the base.
     const Eigen::Vector3d base = rnd();
@@ -62,11 +63,72 @@ TEST(ClosestPoints, SphereWithRadiiMeasuresBetweenSurfaces) {
   const std::vector<bis_body> bodies = {{BIS_SHAPE_SPHERE, 0.5}};
   std::vector<bis_segment> poses = {
       segment(Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(1, 2, 3))};
-  ClosestPointQuery query(bodies, poses, 0.25);
+  ClosestPointQuery query(bodies, poses, 0.25, ClosestPointMethod::kFcl);
   const ClosestPoints cp = query.query(poses.data(), Eigen::Vector3d(4, 6, 3));
   EXPECT_NEAR(cp.distance, 5.0 - 0.75, 1e-12);
   EXPECT_NEAR((cp.robot - Eigen::Vector3d(1.3, 2.4, 3)).norm(), 0, 1e-9);
   EXPECT_NEAR((cp.obstacle - Eigen::Vector3d(3.85, 5.8, 3)).norm(), 0, 1e-9);
+}
+
+// FCL is the reference; the closed forms the host uses by default must agree
+// with it to round-off on every shape pair the ABI has.
+TEST(ClosestPoints, ClosedFormsAgreeWithFcl) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-5, 5);
+  std::uniform_real_distribution<double> radius(0.0, 0.3);
+  auto rnd = [&] { return Eigen::Vector3d(u(rng), u(rng), u(rng)); };
+  for (double obstacle_radius : {0.0, 0.25}) {
+    const std::vector<bis_body> bodies = {{BIS_SHAPE_CAPSULE, radius(rng)},
+                                          {BIS_SHAPE_CAPSULE, 0.0},
+                                          {BIS_SHAPE_SPHERE, radius(rng)},
+                                          {BIS_SHAPE_SPHERE, 0.0}};
+    const Eigen::Vector3d d1(4.5, 0, 0), d2(0, 3.0, 0);
+    auto placed = [&](const Eigen::Vector3d& base, const Eigen::Matrix3d& rot) {
+      const Eigen::Vector3d e1 = base + rot * d1, e2 = e1 + rot * d2;
+      const Eigen::Vector3d s = base + rot * Eigen::Vector3d(0, 0, 2);
+      return std::vector<bis_segment>{segment(base, e1), segment(e1, e2),
+                                      segment(s, s), segment(e2, e2)};
+    };
+    std::vector<bis_segment> poses =
+        placed(Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity());
+    const ClosestPointQuery fcl(bodies, poses, obstacle_radius,
+                                ClosestPointMethod::kFcl);
+    const ClosestPointQuery closed(bodies, poses, obstacle_radius,
+                                   ClosestPointMethod::kClosedForm);
+    const ClosestPointQuery automatic(bodies, poses, obstacle_radius);
+    EXPECT_TRUE(fcl.uses_fcl());
+    EXPECT_FALSE(closed.uses_fcl());
+    EXPECT_FALSE(automatic.uses_fcl());  // spheres and capsules only
+    int compared = 0;
+    for (int trial = 0; trial < 500; ++trial) {
+      poses =
+          placed(rnd(), Eigen::Quaterniond::UnitRandom().toRotationMatrix());
+      const Eigen::Vector3d p = rnd();
+      const ClosestPoints a = fcl.query(poses.data(), p);
+      const ClosestPoints b = closed.query(poses.data(), p);
+      if (a.distance < 1e-3) continue;  // FCL reports overlap differently
+      ++compared;
+      EXPECT_NEAR(a.distance, b.distance, 1e-12 * (1 + a.distance)) << trial;
+      // Two bodies at nearly equal distances may tie either way.
+      if (a.body != b.body) continue;
+      EXPECT_NEAR((a.robot - b.robot).norm(), 0.0, 1e-9) << trial;
+      EXPECT_NEAR((a.obstacle - b.obstacle).norm(), 0.0, 1e-9) << trial;
+    }
+    EXPECT_GT(compared, 400);
+  }
+}
+
+TEST(ClosestPoints, ClosedFormClampsOverlap) {
+  const std::vector<bis_body> bodies = {{BIS_SHAPE_CAPSULE, 0.5}};
+  const std::vector<bis_segment> poses = {
+      segment(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(2, 0, 0))};
+  const ClosestPointQuery q(bodies, poses, 0.25,
+                            ClosestPointMethod::kClosedForm);
+  const ClosestPoints cp = q.query(poses.data(), Eigen::Vector3d(1, 0.2, 0));
+  EXPECT_EQ(cp.distance, 1e-12);
+  const ClosestPoints on = q.query(poses.data(), Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(on.distance, 1e-12);
+  EXPECT_TRUE(on.robot.allFinite());
 }
 
 }  // namespace

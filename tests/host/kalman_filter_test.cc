@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 namespace bis::host {
 namespace {
@@ -63,6 +64,49 @@ TEST(WrapAngle, RangeIsOpenBelowClosedAbove) {
   EXPECT_DOUBLE_EQ(wrap_angle(M_PI), M_PI);
   EXPECT_DOUBLE_EQ(wrap_angle(-M_PI), M_PI);
   EXPECT_NEAR(wrap_angle(3 * M_PI / 2), -M_PI / 2, 1e-15);
+}
+
+// Replaying a thread's shared covariance sequence gives the numbers of
+// computing it, bit for bit, also for a filter that leaves the sequence
+// (its A changes) and for the dynamic-size path.
+TEST(KalmanFilter, SharedSequencesMatchComputingBitForBit) {
+  for (int n : {4, 6, 8, 10}) {
+    const int half = n / 2;
+    MatN f = MatN::Zero(n, n), g = MatN::Zero(n, half), a, b, a2, b2;
+    f.block(0, half, half, half).setIdentity();
+    g.block(half, 0, half, half).setIdentity();
+    discretize(f, g, 0.05, &a, &b);
+    f(0, 1) = 0.3;  // a different linearisation from step 40 on
+    discretize(f, g, 0.05, &a2, &b2);
+    for (int leave_at : {1000, 40}) {
+      VecN z = VecN::Zero(n);
+      KalmanFilter first, replay, computed;
+      computed.set_shared_sequences(false);
+      // `first` fills the sequence, `replay` follows it, `computed` not.
+      for (int episode = 0; episode < 2; ++episode) {
+        first.reset(z, 0.02, 0.02, 0);
+        replay.reset(z, 0.02, 0.02, 0);
+        computed.reset(z, 0.02, 0.02, 0);
+        for (int k = 1; k < 80; ++k) {
+          const bool left = k >= leave_at;
+          for (int i = 0; i < n; ++i) z[i] = std::sin(0.7 * k + i);
+          for (KalmanFilter* kf : {&first, &replay, &computed}) {
+            kf->predict(kf->mean(), left ? a2 : a, left ? b2 : b);
+            kf->update(z);
+          }
+          for (KalmanFilter* kf : {&first, &replay}) {
+            ASSERT_EQ(0, std::memcmp(kf->mean().data(), computed.mean().data(),
+                                     sizeof(double) * n))
+                << n << " " << k;
+            ASSERT_EQ(0, std::memcmp(kf->covariance().data(),
+                                     computed.covariance().data(),
+                                     sizeof(double) * n * n))
+                << n << " " << k;
+          }
+        }
+      }
+    }
+  }
 }
 
 }  // namespace

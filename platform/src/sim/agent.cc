@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace bis::host {
 
@@ -43,6 +44,11 @@ ClosestPointQuery make_query(RobotModel& model, const VecN& x,
   model.bodies(bodies->data());
   model.body_poses(x.data(), poses->data());
   return ClosestPointQuery(*bodies, *poses, 0.0);
+}
+
+bool same_matrix(const MatN& x, const MatN& y) {
+  return x.rows() == y.rows() && x.cols() == y.cols() &&
+         std::memcmp(x.data(), y.data(), sizeof(double) * x.size()) == 0;
 }
 
 VecN initial_state(RobotModel& model) {
@@ -91,12 +97,60 @@ void SimAgent::dynamics(const VecN& x, VecN* f, MatN* g) {
   model_.dynamics(x.data(), f->data(), g->data());
 }
 
-void SimAgent::rk4(VecN* x, const VecN& u) {
+namespace {
+
+// RK4 with u held for the fixed sizes of the bundled models: the stages stay
+// in registers instead of Eigen's dynamic-size kernels. `f1`, `g1`: f and g
+// at x when the caller has them already (they are not evaluated again).
+template <int N, int NU>
+void rk4_fixed(RobotModel& model, double dt, double* xp, const double* up,
+               const double* f1, const double* g1) {
+  using V = Eigen::Matrix<double, N, 1>;
+  using G = Eigen::Matrix<double, N, NU>;
+  using U = Eigen::Matrix<double, NU, 1>;
+  Eigen::Map<V> x(xp);
+  const Eigen::Map<const U> u(up);
+  V f;
+  G g;
+  auto deriv = [&](const V& s, V* out) {
+    model.dynamics(s.data(), f.data(), g.data());
+    *out = f + g * u;
+  };
+  V k1, k2, k3, k4;
+  if (f1 != nullptr) {
+    k1 = Eigen::Map<const V>(f1) + Eigen::Map<const G>(g1) * u;
+  } else {
+    deriv(x, &k1);
+  }
+  V tmp = x + 0.5 * dt * k1;
+  deriv(tmp, &k2);
+  tmp = x + 0.5 * dt * k2;
+  deriv(tmp, &k3);
+  tmp = x + dt * k3;
+  deriv(tmp, &k4);
+  x += (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+}  // namespace
+
+void SimAgent::rk4(VecN* x, const VecN& u, bool have_f_g) {
+  const double* f1 = have_f_g ? f_.data() : nullptr;
+  const double* g1 = have_f_g ? g_.data() : nullptr;
+  if (nx_ == 4 && nu_ == 2)
+    return rk4_fixed<4, 2>(model_, dt_, x->data(), u.data(), f1, g1);
+  if (nx_ == 6 && nu_ == 3)
+    return rk4_fixed<6, 3>(model_, dt_, x->data(), u.data(), f1, g1);
+  if (nx_ == 8 && nu_ == 4)
+    return rk4_fixed<8, 4>(model_, dt_, x->data(), u.data(), f1, g1);
   auto deriv = [&](const VecN& s, VecN* out) {
     model_.dynamics(s.data(), f_.data(), g_.data());
     *out = f_ + g_ * u;
   };
-  deriv(*x, &k1_);
+  if (have_f_g) {
+    k1_ = f_ + g_ * u;
+  } else {
+    deriv(*x, &k1_);
+  }
   tmp_ = *x + 0.5 * dt_ * k1_;
   deriv(tmp_, &k2_);
   tmp_ = *x + 0.5 * dt_ * k2_;
@@ -119,8 +173,15 @@ void SimAgent::measure(RandomStream& rng, double measurement_sigma,
     VecN predicted = filter_.mean();
     model_.dynamics_jacobian(predicted.data(), u_last_.data(), jac_.data());
     model_.dynamics(predicted.data(), f_.data(), g_.data());
-    discretize(jac_, g_, dt_, &a_, &b_);
-    rk4(&predicted, u_last_);
+    // A and B change only with F and g (never, for double integrators).
+    if (!discretized_ || !same_matrix(jac_, jac_used_) ||
+        !same_matrix(g_, g_used_)) {
+      discretize(jac_, g_, dt_, &a_, &b_);
+      jac_used_ = jac_;
+      g_used_ = g_;
+      discretized_ = true;
+    }
+    rk4(&predicted, u_last_, /*have_f_g=*/true);  // f_, g_ are at `predicted`
     filter_.predict(predicted, a_, b_);
     filter_.update(measurement_);
   }

@@ -84,7 +84,8 @@ class SimAgent {
 
  private:
   void clip_state(VecN* x) const;
-  void rk4(VecN* x, const VecN& u);
+  // One RK4 step with u held; `have_f_g`: f_ and g_ hold f and g at *x.
+  void rk4(VecN* x, const VecN& u, bool have_f_g = false);
 
   RobotModel model_;
   double dt_;
@@ -101,6 +102,9 @@ class SimAgent {
   // Scratch buffers: nothing is allocated per frame.
   VecN f_, k1_, k2_, k3_, k4_, tmp_;
   MatN g_, jac_, a_, b_;
+  // The F and g that a_ and b_ were discretized from.
+  MatN jac_used_, g_used_;
+  bool discretized_ = false;
 };
 
 }  // namespace bis::host

@@ -3,6 +3,7 @@
 #define BIS_HOST_SIM_EPISODE_H_
 
 #include <cstdint>
+#include <memory>
 
 #include "bis/experiment.pb.h"
 #include "bis/result.pb.h"
@@ -47,6 +48,35 @@ struct EpisodeRequest {
   HumanAgent human;  // used in interactive mode only
   EpisodeOptions options;
   uint64_t seed = 0;
+};
+
+/// One episode frame by frame: run_episode drives it from the first frame to
+/// the last; the benchmarks time single frames. Construction and step()
+/// throw on invalid input and plugin faults (run_episode turns them into a
+/// FAILED episode).
+class EpisodeStepper {
+ public:
+  /// Makes the plugin instances and the agents; `request` and `episode`
+  /// must outlive the stepper. Metrics, timing and status go to `episode`
+  /// at finish(), traces (when requested) frame by frame.
+  EpisodeStepper(const EpisodeRequest& request, bis::v1::Episode* episode);
+  ~EpisodeStepper();
+  EpisodeStepper(const EpisodeStepper&) = delete;
+  EpisodeStepper& operator=(const EpisodeStepper&) = delete;
+
+  /// The next frame to run, and the episode's length.
+  int frame() const;
+  int frame_count() const;
+  bool done() const { return frame() >= frame_count(); }
+  /// Runs one frame: both agents' estimation, closest points, reference and
+  /// safe control, metrics, and the step of the dynamics.
+  void step();
+  /// Writes metrics and timing and marks the episode OK.
+  void finish();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
 };
 
 /// Runs one episode. A plugin that fails (bad status, non-finite output,

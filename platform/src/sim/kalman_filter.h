@@ -17,6 +17,16 @@ using MatN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0,
 /// P0 = R, x0 = the first measurement, Joseph-form covariance update.
 /// The mean is propagated by the caller (through the nonlinear dynamics);
 /// the filter propagates the covariance with the linearisation A.
+///
+/// With H = I and R fixed, the covariance and the gain never depend on the
+/// measurements: for a model whose A and B are the same every step (every
+/// double integrator: the balls, the arms, the human) the sequence P_k, K_k
+/// is the same in every episode with the same noise. Each thread keeps the
+/// sequences it has computed (a few per model, bounded) and a filter whose
+/// A and B match replays them instead of recomputing; the numbers are
+/// bit-identical to computing them, since they come from the same code on
+/// the same inputs. A filter whose A or B changes leaves the sequence and
+/// computes from then on. A filter is used on one thread.
 class KalmanFilter {
  public:
   /// `angular` bit i: component i is an angle, so innovations wrap.
@@ -29,13 +39,27 @@ class KalmanFilter {
   const VecN& mean() const { return mean_; }
   VecN& mutable_mean() { return mean_; }
   const MatN& covariance() const { return covariance_; }
+  /// Whether the filter may replay shared sequences (default true); false
+  /// always computes. Takes effect at the next reset().
+  void set_shared_sequences(bool on) { share_ = on; }
+
+  struct Track;
 
  private:
   VecN mean_;
   MatN covariance_;
+  MatN gain_;
   double measurement_var_ = 0;
   double control_var_ = 0;
   uint64_t angular_ = 0;
+  // The shared sequence this filter follows (null: computing on its own),
+  // the number of updates done, and whether a predict on the sequence's A
+  // and B awaits its update.
+  Track* track_ = nullptr;
+  int step_ = 0;
+  bool pending_ = false;
+  bool own_ = false;  // left (or never found) a sequence: no more lookups
+  bool share_ = true;
 };
 
 /// A and B of one step of length dt for x_dot = f(x) + g(x) u from the
