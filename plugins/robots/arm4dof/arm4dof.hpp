@@ -239,7 +239,7 @@ class Arm4dof {
 
     const PitchChainPoint<3> c = chain(x, body, s);
     const double yaw_rate = x[4];
-    const Vec3 r(std::cos(x[0]), std::sin(x[0]), 0.0);
+    const Vec3 r = yaw_trig_.direction(x[0]);
     const Vec3 r_prime(-r.y(), r.x(), 0.0);  // d r / d yaw
     const Vec3 up = Vec3::UnitZ();
     velocity =
@@ -281,16 +281,17 @@ class Arm4dof {
  private:
   PitchChainPoint<3> chain(const State& x, int link, double s) const {
     return evaluate_pitch_chain<3>(x.segment<3>(1), x.segment<3>(5),
-                                   pitch_chain_weights<3>(lengths_, link, s));
+                                   pitch_chain_weights<3>(lengths_, link, s),
+                                   &pitch_trig_);
   }
   Vec3 point(const State& x, int link, double s) const {
     const PitchChainPoint<3> c = chain(x, link, s);
-    const Vec3 r(std::cos(x[0]), std::sin(x[0]), 0.0);
+    const Vec3 r = yaw_trig_.direction(x[0]);
     return base_ + c.reach * r + c.height * Vec3::UnitZ();
   }
   Eigen::Matrix<double, 3, 4> end_effector_jacobian(const State& x) const {
     const PitchChainPoint<3> c = chain(x, 2, 1.0);
-    const Vec3 r(std::cos(x[0]), std::sin(x[0]), 0.0);
+    const Vec3 r = yaw_trig_.direction(x[0]);
     Eigen::Matrix<double, 3, 4> jacobian;
     jacobian.col(0) = c.reach * Vec3(-r.y(), r.x(), 0.0);
     for (int i = 0; i < 3; ++i) {
@@ -342,6 +343,9 @@ class Arm4dof {
   double near_gain_;
   double near_kv_;
   double ground_height_;
+  // Caches: the values do not depend on them.
+  PitchChainTrig<3> pitch_trig_;
+  AngleTrig yaw_trig_;
 };
 
 }  // namespace bis::robots

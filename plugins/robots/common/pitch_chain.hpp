@@ -27,6 +27,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstring>
 
 namespace bis::robots {
 
@@ -43,22 +44,103 @@ struct PitchChainPoint {
   Vec height_rate_tail = Vec::Zero();
 };
 
-/// Evaluates the chain sums for the material point with the given weights.
+/// cos and sin of the cumulative angles a_j = theta_1 + ... + theta_j,
+/// remembered for the last two theta: a model evaluates the chain many times
+/// per frame at the same state (body poses, closest-point Jacobian, end
+/// effector, reference control), mostly at two states (the true one and the
+/// estimate). The values are those of computing them afresh (same
+/// expressions, bit for bit). One instance per model instance, not shared
+/// between threads.
+template <int K>
+class PitchChainTrig {
+ public:
+  using Vec = Eigen::Matrix<double, K, 1>;
+  /// Writes cos a_j to `c` and sin a_j to `s`.
+  void get(const Vec& theta, Vec& c, Vec& s) const {
+    for (Slot& slot : slots_) {
+      if (slot.valid && std::memcmp(slot.theta.data(), theta.data(),
+                                    sizeof(double) * K) == 0) {
+        c = slot.c;
+        s = slot.s;
+        return;
+      }
+    }
+    Slot& slot = slots_[next_];
+    next_ = 1 - next_;
+    compute(theta, slot.c, slot.s);
+    slot.theta = theta;
+    slot.valid = true;
+    c = slot.c;
+    s = slot.s;
+  }
+  static void compute(const Vec& theta, Vec& c, Vec& s) {
+    double angle = 0.0;
+    for (int j = 0; j < K; ++j) {
+      angle += theta[j];
+      c[j] = std::cos(angle);
+      s[j] = std::sin(angle);
+    }
+  }
+
+ private:
+  struct Slot {
+    Vec theta, c, s;
+    bool valid = false;
+  };
+  mutable Slot slots_[2];
+  mutable int next_ = 0;
+};
+
+/// cos and sin of one angle, remembered for the last two angles (the
+/// 4-DoF arm's yaw), bit for bit those of computing them afresh.
+class AngleTrig {
+ public:
+  /// (cos angle, sin angle, 0).
+  Eigen::Vector3d direction(double angle) const {
+    for (Slot& slot : slots_) {
+      if (slot.valid && std::memcmp(&slot.angle, &angle, sizeof angle) == 0)
+        return slot.direction;
+    }
+    Slot& slot = slots_[next_];
+    next_ = 1 - next_;
+    slot.direction = Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);
+    slot.angle = angle;
+    slot.valid = true;
+    return slot.direction;
+  }
+
+ private:
+  struct Slot {
+    double angle = 0.0;
+    Eigen::Vector3d direction;
+    bool valid = false;
+  };
+  mutable Slot slots_[2];
+  mutable int next_ = 0;
+};
+
+/// Evaluates the chain sums for the material point with the given weights;
+/// `trig`, when given, supplies the cosines and sines.
 template <int K>
 PitchChainPoint<K> evaluate_pitch_chain(
     const Eigen::Matrix<double, K, 1>& theta,
     const Eigen::Matrix<double, K, 1>& theta_rate,
-    const Eigen::Matrix<double, K, 1>& weights) {
+    const Eigen::Matrix<double, K, 1>& weights,
+    const PitchChainTrig<K>* trig = nullptr) {
   PitchChainPoint<K> out;
-  double angle = 0.0;
+  Eigen::Matrix<double, K, 1> cos_a, sin_a;
+  if (trig != nullptr) {
+    trig->get(theta, cos_a, sin_a);
+  } else {
+    PitchChainTrig<K>::compute(theta, cos_a, sin_a);
+  }
   double angle_rate = 0.0;
   Eigen::Matrix<double, K, 1> wc, ws;  // w_j cos a_j, w_j sin a_j
   Eigen::Matrix<double, K, 1> omega;
   for (int j = 0; j < K; ++j) {
-    angle += theta[j];
     angle_rate += theta_rate[j];
-    wc[j] = weights[j] * std::cos(angle);
-    ws[j] = weights[j] * std::sin(angle);
+    wc[j] = weights[j] * cos_a[j];
+    ws[j] = weights[j] * sin_a[j];
     omega[j] = angle_rate;
   }
   double reach = 0.0, height = 0.0, reach_rate = 0.0, height_rate = 0.0;

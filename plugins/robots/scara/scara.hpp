@@ -201,7 +201,8 @@ class Scara {
  private:
   PitchChainPoint<2> chain(const State& x, int link, double s) const {
     return evaluate_pitch_chain<2>(x.head<2>(), x.tail<2>(),
-                                   pitch_chain_weights<2>(lengths_, link, s));
+                                   pitch_chain_weights<2>(lengths_, link, s),
+                                   &trig_);
   }
   Vec3 point(const State& x, int link, double s) const {
     const PitchChainPoint<2> c = chain(x, link, s);
@@ -225,6 +226,7 @@ class Scara {
   double far_gain_;
   double near_gain_;
   double kv_;
+  PitchChainTrig<2> trig_;  // a cache: the values do not depend on it
 };
 
 }  // namespace bis::robots
