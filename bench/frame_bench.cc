@@ -1,0 +1,75 @@
+// One whole frame of an episode for every robot model x method: both agents'
+// estimation (Kalman filters), the true and the estimated closest points,
+// the reference and the safe control, the metrics and the RK4 step, with the
+// paper experiment's options (Kalman estimation, BIS safety score, passive
+// human) on the first paper scenario (600 frames). Each benchmark iteration
+// is one frame; a new episode starts (untimed) when one ends.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <string>
+
+#include "loader/plugin_registry.h"
+#include "scenario/scenario_set.h"
+#include "sim/episode.h"
+
+namespace bis::host {
+namespace {
+
+struct World {
+  PluginRegistry registry = load_plugins("");
+  bis::v1::Scenario scenario =
+      load_scenarios(BIS_SOURCE_DIR "/scenarios/paper/scenario_000.binpb", true)
+          .at(0)
+          .scenario;
+};
+
+World& world() {
+  static World w;
+  return w;
+}
+
+void frame(benchmark::State& state, const std::string& robot,
+           const std::string& controller) {
+  World& w = world();
+  EpisodeRequest req;
+  req.scenario = &w.scenario;
+  req.robot = &w.registry.get(robot, BIS_KIND_ROBOT);
+  req.controller = &w.registry.get(controller, BIS_KIND_CONTROLLER);
+  bis::v1::Options options;
+  options.set_estimation(bis::v1::Options::KALMAN);
+  options.set_safety_score(bis::v1::Options::BIS);
+  options.set_human_mode(bis::v1::Options::PASSIVE);
+  req.options = episode_options(options);
+  req.seed = 1;
+  bis::v1::Episode episode;
+  auto stepper = std::make_unique<EpisodeStepper>(req, &episode);
+  for (auto _ : state) {
+    if (stepper->done()) {
+      state.PauseTiming();
+      stepper.reset();
+      episode.Clear();
+      stepper = std::make_unique<EpisodeStepper>(req, &episode);
+      state.ResumeTiming();
+    }
+    stepper->step();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+const int registered = [] {
+  for (const char* robot : {"ball2d", "ball3d", "unicycle", "scara", "arm4dof"})
+    for (const char* method :
+         {"none", "pfm", "sma", "ssa", "bfm", "sss", "unified"})
+      benchmark::RegisterBenchmark(
+          (std::string("frame/") + robot + "/" + method).c_str(),
+          [robot = std::string(robot), method = std::string(method)](
+              benchmark::State& s) { frame(s, robot, method); })
+          ->Unit(benchmark::kMicrosecond);
+  return 0;
+}();
+
+}  // namespace
+}  // namespace bis::host
+
+BENCHMARK_MAIN();
