@@ -2,7 +2,9 @@
 #ifndef BIS_ROBOTS_COMMON_ANGLES_HPP_
 #define BIS_ROBOTS_COMMON_ANGLES_HPP_
 
+#include <Eigen/Core>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 namespace bis::robots {
@@ -14,6 +16,35 @@ inline double wrap_angle(double angle) {
   if (wrapped <= -std::numbers::pi) wrapped += kTwoPi;
   return wrapped;
 }
+
+/// cos and sin of one angle, remembered for the last two angles (the
+/// unicycle's heading, the 4-DoF arm's yaw), bit for bit those of computing
+/// them afresh.
+class AngleTrig {
+ public:
+  /// (cos angle, sin angle, 0).
+  Eigen::Vector3d direction(double angle) const {
+    for (Slot& slot : slots_) {
+      if (slot.valid && std::memcmp(&slot.angle, &angle, sizeof angle) == 0)
+        return slot.direction;
+    }
+    Slot& slot = slots_[next_];
+    next_ = 1 - next_;
+    slot.direction = Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);
+    slot.angle = angle;
+    slot.valid = true;
+    return slot.direction;
+  }
+
+ private:
+  struct Slot {
+    double angle = 0.0;
+    Eigen::Vector3d direction;
+    bool valid = false;
+  };
+  mutable Slot slots_[2];
+  mutable int next_ = 0;
+};
 
 }  // namespace bis::robots
 

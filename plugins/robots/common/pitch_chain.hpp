@@ -29,6 +29,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "robots/common/angles.hpp"
+
 namespace bis::robots {
 
 template <int K>
@@ -85,34 +87,6 @@ class PitchChainTrig {
  private:
   struct Slot {
     Vec theta, c, s;
-    bool valid = false;
-  };
-  mutable Slot slots_[2];
-  mutable int next_ = 0;
-};
-
-/// cos and sin of one angle, remembered for the last two angles (the
-/// 4-DoF arm's yaw), bit for bit those of computing them afresh.
-class AngleTrig {
- public:
-  /// (cos angle, sin angle, 0).
-  Eigen::Vector3d direction(double angle) const {
-    for (Slot& slot : slots_) {
-      if (slot.valid && std::memcmp(&slot.angle, &angle, sizeof angle) == 0)
-        return slot.direction;
-    }
-    Slot& slot = slots_[next_];
-    next_ = 1 - next_;
-    slot.direction = Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);
-    slot.angle = angle;
-    slot.valid = true;
-    return slot.direction;
-  }
-
- private:
-  struct Slot {
-    double angle = 0.0;
-    Eigen::Vector3d direction;
     bool valid = false;
   };
   mutable Slot slots_[2];

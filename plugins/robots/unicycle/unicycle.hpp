@@ -103,14 +103,16 @@ class Unicycle {
   }
 
   void dynamics(const State& x, State& f, InputMatrix& g) const {
-    f << x[2] * std::cos(x[3]), x[2] * std::sin(x[3]), 0.0, 0.0;
+    const Vec3 h = heading_.direction(x[3]);
+    f << x[2] * h.x(), x[2] * h.y(), 0.0, 0.0;
     g.setZero();
     g(2, 0) = 1.0;
     g(3, 1) = 1.0;
   }
 
   void dynamics_jacobian(const State& x, const Control&, StateMatrix& a) const {
-    const double c = std::cos(x[3]), s = std::sin(x[3]);
+    const Vec3 h = heading_.direction(x[3]);
+    const double c = h.x(), s = h.y();
     a.setZero();
     a(0, 2) = c;
     a(0, 3) = -x[2] * s;
@@ -128,7 +130,8 @@ class Unicycle {
   /// c_r = (px, py, 0), c_r_dot = (v cos theta, v sin theta, 0).
   void point_jacobian(const State& x, int, const Vec3&, Vec3& velocity,
                       PointJacobian& jacobian) const {
-    const double c = std::cos(x[3]), s = std::sin(x[3]);
+    const Vec3 h = heading_.direction(x[3]);
+    const double c = h.x(), s = h.y();
     velocity << x[2] * c, x[2] * s, 0.0;
     jacobian.setZero();
     jacobian(0, 0) = 1.0;
@@ -141,13 +144,14 @@ class Unicycle {
 
   void end_effector(const State& x, Vec3& position, Vec3& velocity) const {
     position << x[0], x[1], 0.0;
-    velocity << x[2] * std::cos(x[3]), x[2] * std::sin(x[3]), 0.0;
+    const Vec3 h = heading_.direction(x[3]);
+    velocity << x[2] * h.x(), x[2] * h.y(), 0.0;
   }
 
   Control reference_control(const State& x, const Vec3& goal_position,
                             const Vec3&) const {
     const Eigen::Vector2d dp = goal_position.head<2>() - x.head<2>();
-    const Eigen::Vector2d heading(std::cos(x[3]), std::sin(x[3]));
+    const Eigen::Vector2d heading = heading_.direction(x[3]).head<2>();
     const double sign = dp.dot(x[2] * heading) < 0.0 ? -1.0 : 1.0;
     Control u;
     u[0] = kp_ * dp.dot(heading) - kv_ * std::abs(x[2]) * sign;
@@ -156,6 +160,7 @@ class Unicycle {
   }
 
  private:
+  AngleTrig heading_;  // a cache: the values do not depend on it
   State initial_state_;
   double max_acceleration_;
   double max_turn_rate_;
