@@ -90,8 +90,13 @@ std::string render_plot(const Plot& plot) {
   const double right = kRight + (has_legend ? kLegendWidth : 0);
   const double pw = plot.width - kLeft - right;
   const double ph = plot.height - kTop - kBottom;
-  auto [x0, x1] = plot.x_range ? *plot.x_range : auto_range(plot, true);
-  auto [y0, y1] = plot.y_range ? *plot.y_range : auto_range(plot, false);
+  // Plain variables, not structured bindings: the lambdas below capture
+  // them, which clang 14 (the fuzzing build's compiler) does not allow for
+  // bindings.
+  const auto x_range = plot.x_range ? *plot.x_range : auto_range(plot, true);
+  const auto y_range = plot.y_range ? *plot.y_range : auto_range(plot, false);
+  double x0 = x_range.first, x1 = x_range.second;
+  double y0 = y_range.first, y1 = y_range.second;
   if (plot.equal_aspect) {
     // Widen the axis with the larger scale so both have the smaller one.
     const double sx = pw / (x1 - x0), sy = ph / (y1 - y0);
