@@ -1,5 +1,7 @@
 #include "experiment/experiment_plan.h"
 
+#include <unordered_set>
+
 #include "io/proto_io.h"
 #include "loader/nearest_name.h"
 #include "loader/params.h"
@@ -107,16 +109,14 @@ RunPlan plan_experiment(const bis::v1::Experiment& e,
     }
   }
   // Configuration ids must be unique: they key results, seeds and diffs.
-  std::vector<std::string> ids;
+  // A hash set keeps this linear: grids may hold up to 100,000 points.
+  std::unordered_set<std::string> ids;
   for (const auto& c : plan.configs) {
     const std::string id = configuration_id(c);
-    for (const auto& seen : ids) {
-      if (seen == id)
-        throw FileError(file + ": configuration '" + printable(id) +
-                        "' appears twice (give controllers distinct labels "
-                        "or grids)");
-    }
-    ids.push_back(id);
+    if (!ids.insert(id).second)
+      throw FileError(file + ": configuration '" + printable(id) +
+                      "' appears twice (give controllers distinct labels "
+                      "or grids)");
   }
   if (plan.options.interactive) plan.human = default_human(registry);
   const std::filesystem::path scen =
