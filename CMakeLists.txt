@@ -7,6 +7,9 @@ option(BIS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(BIS_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 # The libFuzzer target (fuzz/); clang only, in its own build folder.
 option(BIS_FUZZ "Build the fuzz target with libFuzzer, ASan and UBSan" OFF)
+# `mpirun -np N bis sweep` distributes a sweep over N ranks (Debian's
+# OpenMPI); without it bis refuses to run under an MPI launcher.
+option(BIS_WITH_MPI "Distribute bis sweep over MPI ranks" OFF)
 # OFF builds only the SDK, the plugins and their SDK-level tests.
 option(BIS_BUILD_HOST "Build the host, the bis command and their tests" ON)
 
@@ -50,6 +53,9 @@ if(BIS_BUILD_HOST)
   find_package(fcl REQUIRED)
   find_package(Protobuf REQUIRED)
   find_package(gflags REQUIRED)
+  if(BIS_WITH_MPI)
+    find_package(MPI REQUIRED COMPONENTS C)
+  endif()
 endif()
 
 include(GNUInstallDirs)

@@ -14,6 +14,7 @@ packages=(
   libgflags-dev
   libgtest-dev libgmock-dev
   libbenchmark-dev
+  libopenmpi-dev openmpi-bin
   time
   chromium
 )

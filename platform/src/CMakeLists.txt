@@ -36,6 +36,7 @@ add_library(bis_host STATIC
   results/provenance.cc
   run/journal.cc
   run/run_plan.cc
+  run/shard.cc
   run/worker_pool.cc
   scenario/generator.cc
   scenario/scenario_set.cc
@@ -51,3 +52,12 @@ target_include_directories(bis_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(bis_host PUBLIC bis::sdk bis_proto Boost::filesystem
                       fcl ${CMAKE_DL_LIBS} Threads::Threads)
+# The MPI sweep, or the stand-ins that refuse to run under mpirun.
+if(BIS_WITH_MPI)
+  target_sources(bis_host PRIVATE run/mpi_sweep.cc)
+  # The C API only: the deprecated C++ bindings are not needed.
+  target_compile_definitions(bis_host PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  target_link_libraries(bis_host PUBLIC MPI::MPI_C)
+else()
+  target_sources(bis_host PRIVATE run/mpi_unavailable.cc)
+endif()

@@ -17,9 +17,13 @@ const std::vector<Command>& commands() {
        "tools/cmd_generate.cc", "plugins,out,format", &run_generate},
       {"sweep", "run every configuration of an experiment on all cores",
        "bis sweep --experiment=FILE --out=FILE.binpb [--jobs=N] [--force] "
-       "[--resume] [--isolate] [--episode_timeout=60s]",
+       "[--resume] [--shard=i/N] [--isolate] [--episode_timeout=60s]; "
+       "mpirun -np N bis sweep ... in a build with BIS_WITH_MPI",
        "tools/cmd_sweep.cc",
        "plugins,out,force,jobs,experiment,isolate,episode_timeout", &run_sweep},
+      {"merge", "join the partial results of bis sweep --shard i/N",
+       "bis merge SHARD.binpb... --out=FILE.binpb [--force]",
+       "tools/cmd_merge.cc", "out,force", &run_merge},
       {"leaderboard",
        "the paper's hybrid-score table from a sweep of its experiment",
        "bis leaderboard [--experiment=FILE] [--results=FILE] "

@@ -97,11 +97,43 @@ EpisodeRequest episode_request(const RunPlan& plan, size_t c, size_t s) {
   return req;
 }
 
+void run_episodes(const RunPlan& plan, const ExecuteOptions& options,
+                  const std::vector<size_t>& todo, const FinishFn& finish) {
+  if (todo.empty()) return;
+  const size_t n_scen = plan.scenarios.size();
+  auto store = [&](size_t k, bis::v1::Episode episode) {
+    episode.set_configuration(static_cast<uint32_t>(k / n_scen));
+    finish(k, std::move(episode));
+  };
+  if (options.isolate) {
+    run_isolated(plan, todo, options, store);
+    return;
+  }
+  std::mutex mutex;
+  std::atomic<size_t> next{0};
+  auto worker = [&] {
+    for (;;) {
+      const size_t i = next.fetch_add(1);
+      if (i >= todo.size()) return;
+      const size_t k = todo[i];
+      bis::v1::Episode episode =
+          run_episode(episode_request(plan, k / n_scen, k % n_scen));
+      std::lock_guard<std::mutex> lock(mutex);
+      store(k, std::move(episode));
+    }
+  };
+  const int threads =
+      std::max(1, std::min<int>(options.jobs, static_cast<int>(todo.size())));
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+}
+
 bis::v1::ResultFile execute(const RunPlan& plan, const ExecuteOptions& options,
                             const ProgressFn& progress) {
   bis::v1::ResultFile result = result_skeleton(plan);
-  const size_t n_scen = plan.scenarios.size();
-  const size_t total = plan.configs.size() * n_scen;
+  const size_t total = plan.configs.size() * plan.scenarios.size();
   std::vector<bis::v1::Episode> episodes(total);
   std::vector<size_t> todo;
   for (size_t k = 0; k < total; ++k) {
@@ -113,37 +145,12 @@ bis::v1::ResultFile execute(const RunPlan& plan, const ExecuteOptions& options,
     }
   }
   size_t done = total - todo.size();
-  std::mutex mutex;
-  // Stores one finished episode; called by one thread at a time.
-  auto finish = [&](size_t k, bis::v1::Episode episode) {
-    episode.set_configuration(static_cast<uint32_t>(k / n_scen));
+  run_episodes(plan, options, todo, [&](size_t k, bis::v1::Episode episode) {
     episodes[k] = std::move(episode);
     if (options.on_episode) options.on_episode(k, episodes[k]);
     ++done;
     if (progress) progress(done, total);
-  };
-  if (options.isolate && !todo.empty()) {
-    run_isolated(plan, todo, options, finish);
-  } else {
-    std::atomic<size_t> next{0};
-    auto worker = [&] {
-      for (;;) {
-        const size_t i = next.fetch_add(1);
-        if (i >= todo.size()) return;
-        const size_t k = todo[i];
-        bis::v1::Episode episode =
-            run_episode(episode_request(plan, k / n_scen, k % n_scen));
-        std::lock_guard<std::mutex> lock(mutex);
-        finish(k, std::move(episode));
-      }
-    };
-    const int threads =
-        std::max(1, std::min<int>(options.jobs, static_cast<int>(todo.size())));
-    std::vector<std::thread> pool;
-    for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
-  }
+  });
   for (auto& e : episodes) *result.add_episodes() = std::move(e);
   compute_aggregates(&result);
   return result;

@@ -61,6 +61,17 @@ struct ExecuteOptions {
   std::function<void(size_t, const bis::v1::Episode&)> on_episode;
 };
 
+/// Stores one finished episode by its global index; called once per
+/// episode, one call at a time.
+using FinishFn = std::function<void(size_t, bis::v1::Episode)>;
+
+/// Runs the episodes `todo` (global indices: configuration * scenario count
+/// + scenario) of a plan on `options.jobs` threads, or isolated worker
+/// processes, and hands each to `finish` with its configuration set. The
+/// building block of execute(), shards and MPI ranks.
+void run_episodes(const RunPlan& plan, const ExecuteOptions& options,
+                  const std::vector<size_t>& todo, const FinishFn& finish);
+
 /// Runs every (configuration, scenario) episode and returns the result
 /// file, episodes ordered by configuration then scenario so the content
 /// does not depend on `jobs` or isolation. Fills everything but the
