@@ -38,6 +38,14 @@ foreach(t diff export)
   add_dependencies(host_${t}_test bis)
 endforeach()
 bis_add_host_test(host_sweep_test SOURCES sweep_test.cc)
+# Sweeps across processes: shards and merge; mpirun in a BIS_WITH_MPI build
+# (ctest -L distributed).
+bis_add_host_test(host_distributed_test SOURCES distributed_test.cc
+                  LABELS distributed)
+if(BIS_WITH_MPI)
+  target_compile_definitions(host_distributed_test PRIVATE
+                             BIS_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 # Reliability: faulty plugins in one sweep, kill -9 and resume, malformed
 # inputs, plugin trust (ctest -L reliability).
 foreach(t fault journal malformed_input trust)

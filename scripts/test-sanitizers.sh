@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Builds bis with AddressSanitizer and UBSan in build-asan/ and runs the
+# whole test suite there. Slow on a small machine (about an hour on 2 cores
+# from scratch; incremental afterwards), so it is not part of
+# scripts/test.sh; run it before a release or after touching memory-heavy
+# code. Any sanitizer report fails the test that triggered it.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+"$root/scripts/install-deps.sh"
+jobs=${BIS_BUILD_JOBS:-$(nproc)}
+# -O1: the sanitizers' recommended level; builds in half the time of -O2.
+cmake -S "$root" -B "$root/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=None \
+  -DCMAKE_C_FLAGS=-O1 -DCMAKE_CXX_FLAGS=-O1 -DBIS_SANITIZE=ON \
+  -DBIS_BUILD_BENCHMARKS=OFF -DBIS_WITH_MPI=ON
+cmake --build "$root/build-asan" -j "$jobs"
+# handle_segv/handle_abort=0: the fault fixtures crash on purpose inside
+# isolated workers, and the host must see the real signal (CRASHED, "killed
+# by signal 11"), not ASan's exit code. halt_on_error: the first report
+# fails the test.
+export ASAN_OPTIONS="handle_segv=0:handle_abort=0:detect_leaks=1:halt_on_error=1:abort_on_error=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp"
+ctest --test-dir "$root/build-asan" -j "$(nproc)" --output-on-failure "$@"
