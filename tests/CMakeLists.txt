@@ -31,9 +31,11 @@ add_test(NAME format.clang_format
           -P ${PROJECT_SOURCE_DIR}/cmake/CheckFormat.cmake)
 
 # Fuzzing: fuzz/run_fuzz.sh builds the libFuzzer target in its own clang
-# configuration and runs a bounded number of inputs (ctest -L fuzz).
+# configuration and runs a bounded number of inputs (ctest -L fuzz). Not in
+# a BIS_SANITIZE build: the fuzzer is sanitized already, and clang's static
+# ASan runtime cannot load plugins built against GCC's.
 find_program(BIS_CLANGXX clang++)
-if(BIS_BUILD_HOST AND BIS_CLANGXX AND NOT BIS_FUZZ)
+if(BIS_BUILD_HOST AND BIS_CLANGXX AND NOT BIS_FUZZ AND NOT BIS_SANITIZE)
   add_test(NAME fuzz.inputs
     COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run_fuzz.sh ${CMAKE_BINARY_DIR}/fuzz
             20000 ${BIS_PLUGIN_OUTPUT_DIR})

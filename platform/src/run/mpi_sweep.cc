@@ -134,7 +134,9 @@ bis::v1::ResultFile coordinate(const MpiSession& session, const RunPlan& plan,
   WorkQueue queue(std::move(todo), session.size(), options.isolate);
 
   std::exception_ptr local_error;
-  std::thread local([&] {
+  // std::jthread: joined however this function is left, so an error while
+  // serving requests is reported instead of ending in std::terminate.
+  std::jthread local([&] {
     try {
       for (;;) {
         const std::vector<size_t> chunk = queue.take(options.jobs);
