@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <map>
 
 #include "bis/result.pb.h"
 #include "io/proto_io.h"
@@ -169,6 +171,42 @@ TEST(Mpi, RanksOnLocalhostGiveTheSingleProcessResult) {
     EXPECT_EQ(result.provenance().jobs(), static_cast<uint32_t>(ranks));
     EXPECT_FALSE(std::filesystem::exists(out + ".journal"));
   }
+}
+
+TEST(Mpi, AFaultyPluginFailsOnlyItsOwnEpisodesAcrossRanks) {
+  const std::string dir = scratch_dir("mpi_faults");
+  const std::string experiment = dir + "/faults.experiment";
+  {
+    std::ofstream out(experiment);
+    out << "name: \"faults\"\nscenarios: \"" << BIS_SOURCE_DIR
+        << "/scenarios/smoke\"\nrobots { plugin: \"ball2d\" }\n"
+        << "controllers { plugin: \"ssa\" }\n"
+        << "controllers { plugin: \"fault_segfault\" }\n"
+        << "controllers { plugin: \"fault_nan\" }\n";
+  }
+  const std::string plugins = "--plugins=" + std::string(BIS_FIXTURE_DIR) +
+                              "/fixture_fault_segfault.so," + BIS_FIXTURE_DIR +
+                              "/fixture_fault_nan.so";
+  const std::string args = "sweep --experiment=" + experiment + " " + plugins +
+                           " --quiet --jobs=1 --out=" + dir;
+  const auto one = run_bis(args + "/one.binpb");
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  const auto two = mpirun(2, args + "/two.binpb");
+  ASSERT_EQ(two.exit_code, 0) << two.output;
+  const auto d = run_bis("diff --rtol=0 --atol=0 " + dir + "/one.binpb " + dir +
+                         "/two.binpb");
+  EXPECT_EQ(d.exit_code, 0) << d.output;
+  bis::v1::ResultFile result;
+  read_proto(dir + "/two.binpb", &result);
+  std::map<std::string, int> statuses;
+  for (const auto& e : result.episodes()) {
+    const std::string status = bis::v1::Episode::Status_Name(e.status());
+    ++statuses[status == "CRASHED" ? status + " " + e.reason() : status];
+  }
+  EXPECT_EQ(statuses["OK"], 4);
+  EXPECT_EQ(statuses["FAILED"], 4);
+  EXPECT_EQ(statuses["CRASHED killed by signal 11 (SIGSEGV)"], 4);
+  EXPECT_EQ(result.episodes_size(), 12);
 }
 
 TEST(Mpi, AnInputErrorStopsEveryRankWithExitCode2) {
