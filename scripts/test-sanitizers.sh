@@ -16,8 +16,8 @@ cmake --build "$root/build-asan" -j "$jobs"
 # handle_segv/handle_abort=0: the fault fixtures crash on purpose inside
 # isolated workers, and the host must see the real signal (CRASHED, "killed
 # by signal 11"), not ASan's exit code. halt_on_error: the first report
-# fails the test.
+# fails the test. LeakSanitizer runs in every process but those of mpirun
+# (tests/host/distributed_test.cc says why).
 export ASAN_OPTIONS="handle_segv=0:handle_abort=0:detect_leaks=1:halt_on_error=1:abort_on_error=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp"
 ctest --test-dir "$root/build-asan" -j "$(nproc)" --output-on-failure "$@"

@@ -250,6 +250,18 @@ TEST(controllers_qp, BeyondCapacityIsInvalid) {
                                 Eigen::VectorXd::Ones(kMaxQpConstraints + 1))
                 .status,
             QpStatus::kInvalid);
+  // The solution's vectors hold at most kMaxDim entries: nothing is copied.
+  EXPECT_EQ(solve_projection_qp(u0, Eigen::MatrixXd::Zero(1, kMaxDim + 1),
+                                Eigen::VectorXd::Ones(1))
+                .u.size(),
+            0);
+  const auto h = project_halfspace(u0, Eigen::VectorXd::Ones(kMaxDim + 1), 1);
+  EXPECT_EQ(h.status, QpStatus::kInvalid);
+  EXPECT_EQ(h.u.size(), 0);
+  EXPECT_EQ(
+      project_halfspace(Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(3), 1)
+          .status,
+      QpStatus::kInvalid);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // screenshots are checked. Chromium is required: scripts/install-deps.sh
 // installs Debian's package, and without it these tests fail.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -149,7 +150,10 @@ TEST(ReportSvg, PlotHasAxesSeriesAndLegend) {
 class ReportBrowser : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new std::string(scratch_dir("report_browser"));
+    // One folder per process: ctest -j runs each test of this suite in its
+    // own process, and they must not rebuild each other's pages.
+    dir_ = new std::string(
+        scratch_dir("report_browser_" + std::to_string(::getpid())));
     shots_ = new std::string(std::string(BIS_BUILD_DIR) + "/tests/screenshots");
     std::filesystem::create_directories(*shots_);
     const std::string result = *dir_ + "/smoke.binpb";
@@ -181,6 +185,8 @@ class ReportBrowser : public ::testing::Test {
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
   static void TearDownTestSuite() {
+    std::error_code ec;
+    std::filesystem::remove_all(*dir_, ec);
     delete dir_;
     delete shots_;
   }

@@ -67,10 +67,15 @@ struct QpSolution {
 /// Closed form for one half-space a . u <= b:
 /// u = u0 - max(0, a . u0 - b) / |a|^2 a, multiplier max(0, a . u0 - b)/|a|^2.
 /// With a == 0 the constraint reads 0 <= b: u0 when b >= 0, else infeasible.
+/// kInvalid (u empty) when u0 has more than kMaxDim entries or a another size.
 inline QpSolution project_halfspace(const Eigen::Ref<const Eigen::VectorXd>& u0,
                                     const Eigen::Ref<const Eigen::VectorXd>& a,
                                     double b) {
   QpSolution s;
+  if (u0.size() < 1 || u0.size() > kMaxDim || a.size() != u0.size()) {
+    s.status = QpStatus::kInvalid;
+    return s;
+  }
   s.u = u0;
   s.multipliers = QpVec::Zero(1);
   const double norm2 = a.squaredNorm();
@@ -127,12 +132,14 @@ inline QpSolution solve_projection_qp(
   const int n = static_cast<int>(u0.size());
   const int m = static_cast<int>(a.rows());
   const bool bounded = u_min.size() > 0 || u_max.size() > 0;
-  s.u = u0;
   if (n < 1 || n > kMaxDim || m > kMaxQpConstraints || a.cols() != n ||
       b.size() != m || (bounded && (u_min.size() != n || u_max.size() != n))) {
+    // u stays empty when u0 does not fit: VecN holds at most kMaxDim.
+    if (n <= kMaxDim) s.u = u0;
     s.status = QpStatus::kInvalid;
     return s;
   }
+  s.u = u0;
   s.multipliers = QpVec::Zero(m);
   s.lower_multipliers = VecN::Zero(bounded ? n : 0);
   s.upper_multipliers = VecN::Zero(bounded ? n : 0);
