@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Builds bis with AddressSanitizer and UBSan in build-asan/ and runs the
-# whole test suite there. Slow on a small machine (about an hour on 2 cores
-# from scratch; incremental afterwards), so it is not part of
-# scripts/test.sh; run it before a release or after touching memory-heavy
-# code. Any sanitizer report fails the test that triggered it.
+# Builds bis with AddressSanitizer, LeakSanitizer and UBSan in build-asan/
+# and runs the whole test suite there: about 15 minutes from scratch on 2
+# cores, a few when incremental. scripts/test.sh runs it after the normal
+# suite; extra arguments go to ctest (e.g. -L reliability). Any sanitizer
+# report fails the test that triggered it.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/install-deps.sh"
