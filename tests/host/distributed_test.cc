@@ -37,6 +37,14 @@ std::string content_of(const std::string& path) {
   return serialize_deterministic(deterministic_content(r));
 }
 
+// `out` equals the single-process result at zero tolerance, by `bis diff`
+// and byte for byte in its deterministic content.
+void expect_same_result(const std::string& single, const std::string& out) {
+  const auto d = run_bis("diff --rtol=0 --atol=0 " + single + " " + out);
+  EXPECT_EQ(d.exit_code, 0) << d.output;
+  EXPECT_EQ(content_of(single), content_of(out));
+}
+
 // Runs shard i of n of the smoke experiment into dir/shard<i>of<n>.binpb.
 std::string run_shard(const std::string& dir, int i, int n) {
   const std::string out =
@@ -75,9 +83,7 @@ TEST(Shards, ThreeShardsMergeIntoTheSingleProcessResult) {
   const auto m = run_bis("merge " + shards[2] + " " + shards[0] + " " +
                          shards[1] + " --out=" + merged);
   ASSERT_EQ(m.exit_code, 0) << m.output;
-  const auto d = run_bis("diff --rtol=0 --atol=0 " + single + " " + merged);
-  EXPECT_EQ(d.exit_code, 0) << d.output;
-  EXPECT_EQ(content_of(single), content_of(merged));
+  expect_same_result(single, merged);
   bis::v1::ResultFile result;
   read_proto(merged, &result);
   EXPECT_FALSE(result.has_shard());
@@ -91,6 +97,14 @@ TEST(Shards, MergeRefusesShardsThatDoNotMakeOneSweep) {
   const std::string other = run_shard(dir, 1, 2);
   const std::string single = single_process_result(dir);
   const std::string out = dir + "/merged.binpb";
+  // A hand-edited shard claiming a part beyond its count.
+  const std::string beyond = dir + "/beyond.binpb";
+  {
+    bis::v1::ResultFile r;
+    read_proto(s1, &r);
+    r.mutable_shard()->set_index(5);
+    write_proto(beyond, r, false);
+  }
   struct Case {
     std::string inputs;
     std::string message;
@@ -104,6 +118,9 @@ TEST(Shards, MergeRefusesShardsThatDoNotMakeOneSweep) {
       {s0 + " " + other, "bis merge: " + other +
                              ": shard.count: expected 3 (as in " + s0 +
                              "), got 2"},
+      {s0 + " " + beyond,
+       "bis merge: " + beyond +
+           ": shard.index: expected a number below shard.count 3, got 5"},
       {s0 + " " + single,
        "bis merge: " + single +
            ": shard: expected a partial result of bis sweep --shard i/N, "
@@ -167,9 +184,7 @@ TEST(Mpi, RanksOnLocalhostGiveTheSingleProcessResult) {
     const auto r = mpirun(ranks, "sweep --experiment=" + kSmokeExperiment +
                                      " --quiet --jobs=1 --out=" + out);
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    const auto d = run_bis("diff --rtol=0 --atol=0 " + single + " " + out);
-    EXPECT_EQ(d.exit_code, 0) << d.output;
-    EXPECT_EQ(content_of(single), content_of(out));
+    expect_same_result(single, out);
     bis::v1::ResultFile result;
     read_proto(out, &result);
     EXPECT_EQ(result.provenance().jobs(), static_cast<uint32_t>(ranks));
@@ -197,9 +212,7 @@ TEST(Mpi, AFaultyPluginFailsOnlyItsOwnEpisodesAcrossRanks) {
   ASSERT_EQ(one.exit_code, 0) << one.output;
   const auto two = mpirun(2, args + "/two.binpb");
   ASSERT_EQ(two.exit_code, 0) << two.output;
-  const auto d = run_bis("diff --rtol=0 --atol=0 " + dir + "/one.binpb " + dir +
-                         "/two.binpb");
-  EXPECT_EQ(d.exit_code, 0) << d.output;
+  expect_same_result(dir + "/one.binpb", dir + "/two.binpb");
   bis::v1::ResultFile result;
   read_proto(dir + "/two.binpb", &result);
   std::map<std::string, int> statuses;

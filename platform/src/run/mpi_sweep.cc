@@ -112,26 +112,11 @@ bis::v1::ResultFile coordinate(const MpiSession& session, const RunPlan& plan,
                                const ProgressFn& progress) {
   bis::v1::ResultFile result = result_skeleton(plan);
   const size_t total = plan.configs.size() * plan.scenarios.size();
-  std::vector<bis::v1::Episode> episodes(total);
-  std::vector<size_t> todo;
-  for (size_t k = 0; k < total; ++k) {
-    auto it = options.finished.find(k);
-    if (it == options.finished.end()) {
-      todo.push_back(k);
-    } else {
-      episodes[k] = it->second;
-    }
-  }
-  size_t done = total - todo.size();
-  std::mutex store_mutex;
-  auto store = [&](size_t k, bis::v1::Episode episode) {
-    std::lock_guard<std::mutex> lock(store_mutex);
-    episodes[k] = std::move(episode);
-    if (options.on_episode) options.on_episode(k, episodes[k]);
-    ++done;
-    if (progress) progress(done, total);
+  EpisodeCollector episodes(all_episode_indices(plan), options, progress);
+  auto store = [&](size_t k, bis::v1::Episode e) {
+    episodes.store(k, std::move(e));
   };
-  WorkQueue queue(std::move(todo), session.size(), options.isolate);
+  WorkQueue queue(episodes.todo(), session.size(), options.isolate);
 
   std::exception_ptr local_error;
   // std::jthread: joined however this function is left, so an error while
@@ -188,7 +173,7 @@ bis::v1::ResultFile coordinate(const MpiSession& session, const RunPlan& plan,
   local.join();
   if (local_error) std::rethrow_exception(local_error);
 
-  for (auto& e : episodes) *result.add_episodes() = std::move(e);
+  episodes.move_into(&result);
   compute_aggregates(&result);
   return result;
 }

@@ -1,7 +1,10 @@
 #include "run/run_plan.h"
 
+#include <algorithm>
 #include <atomic>
 #include <mutex>
+#include <numeric>
+#include <stdexcept>
 #include <thread>
 
 #include "run/worker_pool.h"
@@ -130,28 +133,56 @@ void run_episodes(const RunPlan& plan, const ExecuteOptions& options,
   for (auto& t : pool) t.join();
 }
 
+std::vector<size_t> all_episode_indices(const RunPlan& plan) {
+  std::vector<size_t> all(plan.configs.size() * plan.scenarios.size());
+  std::iota(all.begin(), all.end(), size_t{0});
+  return all;
+}
+
+EpisodeCollector::EpisodeCollector(std::vector<size_t> indices,
+                                   const ExecuteOptions& options,
+                                   ProgressFn progress)
+    : indices_(std::move(indices)),
+      episodes_(indices_.size()),
+      options_(options),
+      progress_(std::move(progress)) {
+  for (size_t i = 0; i < indices_.size(); ++i) {
+    auto it = options.finished.find(indices_[i]);
+    if (it == options.finished.end()) {
+      todo_.push_back(indices_[i]);
+    } else {
+      episodes_[i] = it->second;
+    }
+  }
+  done_ = indices_.size() - todo_.size();
+}
+
+void EpisodeCollector::store(size_t index, bis::v1::Episode episode) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = std::lower_bound(indices_.begin(), indices_.end(), index);
+  if (it == indices_.end() || *it != index)
+    throw std::logic_error("episode " + std::to_string(index) +
+                           " is not one of this process's");
+  auto& slot = episodes_[it - indices_.begin()];
+  slot = std::move(episode);
+  if (options_.on_episode) options_.on_episode(index, slot);
+  ++done_;
+  if (progress_) progress_(done_, indices_.size());
+}
+
+void EpisodeCollector::move_into(bis::v1::ResultFile* result) {
+  for (auto& e : episodes_) *result->add_episodes() = std::move(e);
+  episodes_.clear();
+}
+
 bis::v1::ResultFile execute(const RunPlan& plan, const ExecuteOptions& options,
                             const ProgressFn& progress) {
   bis::v1::ResultFile result = result_skeleton(plan);
-  const size_t total = plan.configs.size() * plan.scenarios.size();
-  std::vector<bis::v1::Episode> episodes(total);
-  std::vector<size_t> todo;
-  for (size_t k = 0; k < total; ++k) {
-    auto it = options.finished.find(k);
-    if (it == options.finished.end()) {
-      todo.push_back(k);
-    } else {
-      episodes[k] = it->second;
-    }
-  }
-  size_t done = total - todo.size();
-  run_episodes(plan, options, todo, [&](size_t k, bis::v1::Episode episode) {
-    episodes[k] = std::move(episode);
-    if (options.on_episode) options.on_episode(k, episodes[k]);
-    ++done;
-    if (progress) progress(done, total);
-  });
-  for (auto& e : episodes) *result.add_episodes() = std::move(e);
+  EpisodeCollector episodes(all_episode_indices(plan), options, progress);
+  run_episodes(
+      plan, options, episodes.todo(),
+      [&](size_t k, bis::v1::Episode e) { episodes.store(k, std::move(e)); });
+  episodes.move_into(&result);
   compute_aggregates(&result);
   return result;
 }

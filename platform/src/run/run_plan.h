@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <mutex>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -71,6 +72,37 @@ using FinishFn = std::function<void(size_t, bis::v1::Episode)>;
 /// building block of execute(), shards and MPI ranks.
 void run_episodes(const RunPlan& plan, const ExecuteOptions& options,
                   const std::vector<size_t>& todo, const FinishFn& finish);
+
+/// 0 .. configurations x scenarios - 1: every episode of a plan.
+std::vector<size_t> all_episode_indices(const RunPlan& plan);
+
+/// The episodes one process is responsible for, by global index: those
+/// already in options.finished at construction, the rest as store() hands
+/// them in. Shared by execute(), shards and MPI rank 0.
+class EpisodeCollector {
+ public:
+  /// `indices`: ascending global indices; progress counts against their
+  /// number.
+  EpisodeCollector(std::vector<size_t> indices, const ExecuteOptions& options,
+                   ProgressFn progress);
+
+  /// The indices not finished yet, ascending.
+  const std::vector<size_t>& todo() const { return todo_; }
+  /// Stores one finished episode, then tells options.on_episode and the
+  /// progress. Thread-safe: calls are serialised.
+  void store(size_t index, bis::v1::Episode episode);
+  /// Appends the episodes to `result` in index order (once, at the end).
+  void move_into(bis::v1::ResultFile* result);
+
+ private:
+  std::vector<size_t> indices_;
+  std::vector<size_t> todo_;
+  std::vector<bis::v1::Episode> episodes_;
+  const ExecuteOptions& options_;
+  ProgressFn progress_;
+  size_t done_ = 0;
+  std::mutex mutex_;
+};
 
 /// Runs every (configuration, scenario) episode and returns the result
 /// file, episodes ordered by configuration then scenario so the content

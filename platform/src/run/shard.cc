@@ -83,33 +83,16 @@ bis::v1::ResultFile execute_shard(const RunPlan& plan,
   bis::v1::ResultFile result = result_skeleton(plan);
   const size_t total = plan.configs.size() * plan.scenarios.size();
   const std::vector<size_t> mine = shard_indices(total, spec);
-  // Position of a global index within this shard.
-  auto slot = [&](size_t k) { return (k - spec.index) / spec.count; };
-  std::vector<bis::v1::Episode> episodes(mine.size());
-  std::vector<size_t> todo;
-  for (size_t k : mine) {
-    auto it = options.finished.find(k);
-    if (it == options.finished.end()) {
-      todo.push_back(k);
-    } else {
-      episodes[slot(k)] = it->second;
-    }
-  }
-  size_t done = mine.size() - todo.size();
-  run_episodes(plan, options, todo, [&](size_t k, bis::v1::Episode episode) {
-    episodes[slot(k)] = std::move(episode);
-    if (options.on_episode) options.on_episode(k, episodes[slot(k)]);
-    ++done;
-    if (progress) progress(done, mine.size());
-  });
+  EpisodeCollector episodes(mine, options, progress);
+  run_episodes(
+      plan, options, episodes.todo(),
+      [&](size_t k, bis::v1::Episode e) { episodes.store(k, std::move(e)); });
   auto* shard = result.mutable_shard();
   shard->set_index(spec.index);
   shard->set_count(spec.count);
   shard->set_total_episodes(total);
-  for (size_t i = 0; i < mine.size(); ++i) {
-    shard->add_episode_index(mine[i]);
-    *result.add_episodes() = std::move(episodes[i]);
-  }
+  for (size_t k : mine) shard->add_episode_index(k);
+  episodes.move_into(&result);
   return result;
 }
 
@@ -145,6 +128,10 @@ bis::v1::ResultFile merge_shards(const std::vector<NamedShard>& shards) {
       fail(name, "shard.total_episodes: expected " + std::to_string(total) +
                      " (as in " + first_name + "), got " +
                      std::to_string(s.total_episodes()));
+    if (s.index() >= count)
+      fail(name, "shard.index: expected a number below shard.count " +
+                     std::to_string(count) + ", got " +
+                     std::to_string(s.index()));
     if (by_index[s.index()] != nullptr)
       fail(name, "shard.index: shard " + shard_name({s.index(), count}) +
                      " is also " + by_index[s.index()]->first);
