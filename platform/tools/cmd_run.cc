@@ -55,10 +55,10 @@ int run_run(const std::vector<std::string>& raw_args) {
     const host::ExecuteOptions exec = execution_options(FLAGS_plugins, jobs);
     auto registry = host::load_plugins(FLAGS_plugins);
     host::RunPlan plan;
-    plan.options_message =
+    bis::v1::Options options =
         parse_run_options(FLAGS_estimation, FLAGS_safety_score, FLAGS_human);
-    plan.options_message.set_trace(FLAGS_trace);
-    plan.options = host::episode_options(plan.options_message);
+    options.set_trace(FLAGS_trace);
+    host::set_options(&plan, options);
     host::ConfigSpec config;
     config.robot = &registry.get(FLAGS_robot, BIS_KIND_ROBOT);
     config.controller = &registry.get(FLAGS_controller, BIS_KIND_CONTROLLER);

@@ -91,7 +91,7 @@ bis::v1::ResultFile run_loaded(Loaded& in, const std::string& plugins, int jobs,
   const auto t0 = std::chrono::steady_clock::now();
   host::ExecuteOptions exec = execution_options(plugins, jobs);
   const bool root = part.mpi == nullptr || part.mpi->rank() == 0;
-  const size_t total = in.plan.configs.size() * in.plan.scenarios.size();
+  const size_t total = total_episodes(in.plan);
   // A shard's journal holds only its own part: its fingerprint says which.
   const std::string journal_fingerprint =
       part.shard ? in.fingerprint + " shard " + host::shard_name(*part.shard)

@@ -28,7 +28,8 @@ namespace fs = std::filesystem;
 
 const char* const kEpisodeHeader =
     "configuration,robot,controller,controller_label,robot_param:radius,"
-    "param:d_min,param:eta,param:form,scenario,seed,status,reason,"
+    "param:d_min,param:eta,param:form,scenario,replication,seed,status,"
+    "reason,"
     "efficiency,collisions,safety,nearest_distance,intervention_fraction,"
     "mean_correction,infeasible_frames,robot_goals,human_goals,"
     "collision_frames";
@@ -46,17 +47,19 @@ TEST(ExportCsv, HeaderAndRows) {
   ASSERT_EQ(lines.size(), 7u);
   EXPECT_EQ(lines[0], kEpisodeHeader);
   // The id holds a comma, so it is quoted; absent parameters are empty.
-  EXPECT_EQ(lines[1],
-            "\"ball3d/ssa{d_min=2,eta=1}\",ball3d,ssa,ssa,,2,1,,s000,1000,OK,,"
-            "10,0,-0.1,1.25,0,0,0,0,0,0");
+  EXPECT_EQ(
+      lines[1],
+      "\"ball3d/ssa{d_min=2,eta=1}\",ball3d,ssa,ssa,,2,1,,s000,0,1000,OK,,"
+      "10,0,-0.1,1.25,0,0,0,0,0,0");
   // Shortest round-trip form of -0.1 * 3.
-  EXPECT_EQ(lines[3],
-            "\"ball3d/ssa{d_min=2,eta=1}\",ball3d,ssa,ssa,,2,1,,s002,1002,OK,,"
-            "12,1,-0.30000000000000004,1.25,0,0,0,0,0,0");
+  EXPECT_EQ(
+      lines[3],
+      "\"ball3d/ssa{d_min=2,eta=1}\",ball3d,ssa,ssa,,2,1,,s002,0,1002,OK,,"
+      "12,1,-0.30000000000000004,1.25,0,0,0,0,0,0");
   // Inner quotes doubled; a choice parameter is its name.
   EXPECT_EQ(lines[4],
             "ball3d/bfm{form=zeroing_barrier},ball3d,bfm,\"bfm \"\"zb\"\"\","
-            "0.5,,,zeroing_barrier,s000,1010,OK,,11,0,-0.1,2.25,0,0,0,0,0,0");
+            "0.5,,,zeroing_barrier,s000,0,1010,OK,,11,0,-0.1,2.25,0,0,0,0,0,0");
 }
 
 TEST(ExportCsv, AggregateTable) {
@@ -203,7 +206,7 @@ TEST(ExportJson, ParsesAsAnArrayOfObjects) {
   const auto& rows = *std::get<std::shared_ptr<JsonArray>>(doc.v);
   ASSERT_EQ(rows.size(), 6u);
   const auto& first = *std::get<std::shared_ptr<JsonObject>>(rows[0].v);
-  ASSERT_EQ(first.size(), 22u);
+  ASSERT_EQ(first.size(), 23u);
   EXPECT_EQ(first[0].first, "configuration");
   EXPECT_EQ(std::get<std::string>(first[0].second.v),
             "ball3d/ssa{d_min=2,eta=1}");

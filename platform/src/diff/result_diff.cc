@@ -34,6 +34,14 @@ struct Index {
   std::vector<std::vector<const Episode*>> episodes_of;
 };
 
+// What an episode is matched by besides its configuration: the scenario,
+// and "#r" for replication r > 0.
+std::string run_name(const Episode& e) {
+  return e.replication() == 0
+             ? e.scenario()
+             : e.scenario() + "#" + std::to_string(e.replication());
+}
+
 Index index_file(const ResultFile& file, const std::string& name) {
   Index index;
   const int n = file.configurations_size();
@@ -55,7 +63,7 @@ Index index_file(const ResultFile& file, const std::string& name) {
     const auto& e = file.episodes(i);
     const std::string field = "episodes[" + std::to_string(i) + "]";
     const auto key = std::make_pair(
-        id_of(e.configuration(), field + ".configuration"), e.scenario());
+        id_of(e.configuration(), field + ".configuration"), run_name(e));
     if (!index.episode.emplace(key, &e).second)
       throw DiffError(name + ": " + field + ": configuration " +
                       quoted(key.first) + " has scenario " +
@@ -159,7 +167,7 @@ std::string message_differences(const google::protobuf::Message& a,
 void compare_traces(const Episode& a, const Episode& b,
                     const std::string& configuration, const DiffOptions& o,
                     Collector* out) {
-  const std::string& scenario = a.scenario();
+  const std::string scenario = run_name(a);
   if (a.has_trace() != b.has_trace()) {
     out->add(
         Difference::Kind::kField, configuration, scenario, "trace",
@@ -219,7 +227,7 @@ void compare_episodes(const Episode& a, const Episode& b,
                       const std::string& configuration,
                       const std::vector<const FieldDescriptor*>& metrics,
                       const DiffOptions& o, Collector* out) {
-  const std::string& scenario = a.scenario();
+  const std::string scenario = run_name(a);
   if (a.status() != b.status())
     out->add(Difference::Kind::kStatus, configuration, scenario, "status",
              "status " + Episode::Status_Name(a.status()) + " -> " +
@@ -273,6 +281,10 @@ void compare_headers(const ResultFile& a, const ResultFile& b, Collector* out) {
   const std::string options = message_differences(a.options(), b.options());
   if (!options.empty())
     out->add(Difference::Kind::kField, "", "", "options", options);
+  if (std::max(1u, a.replications()) != std::max(1u, b.replications()))
+    out->add(Difference::Kind::kField, "", "", "replications",
+             "replications " + std::to_string(std::max(1u, a.replications())) +
+                 " -> " + std::to_string(std::max(1u, b.replications())));
   std::vector<std::string> sa(a.scenarios().begin(), a.scenarios().end());
   std::vector<std::string> sb(b.scenarios().begin(), b.scenarios().end());
   if (sa != sb)
@@ -347,17 +359,17 @@ DiffReport diff_results(const ResultFile& a, const ResultFile& b,
                 "definition differs: " + what);
     }
     for (const Episode* ea : ia.episodes_of[ia.configuration.at(id)]) {
-      auto eb = ib.episode.find({id, ea->scenario()});
+      auto eb = ib.episode.find({id, run_name(*ea)});
       if (eb == ib.episode.end()) {
-        out.add(Difference::Kind::kOnlyInA, id, ea->scenario(), "",
+        out.add(Difference::Kind::kOnlyInA, id, run_name(*ea), "",
                 "only in " + options.name_a);
         continue;
       }
       compare_episodes(*ea, *eb->second, id, metrics, options, &out);
     }
     for (const Episode* eb : ib.episodes_of[found->second])
-      if (!ia.episode.count({id, eb->scenario()}))
-        out.add(Difference::Kind::kOnlyInB, id, eb->scenario(), "",
+      if (!ia.episode.count({id, run_name(*eb)}))
+        out.add(Difference::Kind::kOnlyInB, id, run_name(*eb), "",
                 "only in " + options.name_b);
     auto ga = ia.aggregate.find(id);
     auto gb = ib.aggregate.find(id);

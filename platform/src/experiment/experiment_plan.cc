@@ -1,5 +1,6 @@
 #include "experiment/experiment_plan.h"
 
+#include <algorithm>
 #include <unordered_set>
 
 #include "io/proto_io.h"
@@ -14,6 +15,9 @@ using Assignment = std::vector<std::pair<std::string, std::string>>;
 // Largest number of configurations an experiment may expand to: a guard
 // against grids that would exhaust memory (the paper's has 960).
 constexpr size_t kMaxConfigurations = 100000;
+
+// Largest replication count: a guard like kMaxConfigurations.
+constexpr uint32_t kMaxReplications = 1000;
 
 // The cartesian product of a grid's axes as (name, text value) lists.
 std::vector<Assignment> expand(const bis::v1::PluginGrid& grid,
@@ -61,14 +65,29 @@ RunPlan plan_experiment(const bis::v1::Experiment& e,
     throw FileError(file + ": scenarios: expected a scenario folder");
   RunPlan plan;
   plan.experiment = e.name().empty() ? path.stem().string() : e.name();
-  plan.options_message = e.options();
-  plan.options = episode_options(e.options());
+  set_options(&plan, e.options());
+  if (e.replications() > kMaxReplications)
+    throw FileError(file + ": replications: expected at most " +
+                    std::to_string(kMaxReplications) + ", got " +
+                    std::to_string(e.replications()));
+  plan.replications = std::max<int>(1, static_cast<int>(e.replications()));
   struct Point {
     const Plugin* plugin;
     ParamSet params;
     std::string label;
+    // Controllers: the robot models (names or labels) the grid is for;
+    // empty for all.
+    std::vector<std::string> robots;
   };
   std::vector<Point> robots, controllers;
+  auto robot_name = [](const Point& r) {
+    return r.label.empty() ? std::string(r.plugin->name()) : r.label;
+  };
+  auto suggestion = [](const std::string& name,
+                       const std::vector<std::string>& names) {
+    const std::string near = nearest_name(name, names);
+    return near.empty() ? std::string() : " (did you mean '" + near + "'?)";
+  };
   for (int r = 0; r < e.robots_size(); ++r) {
     const std::string where = file + ": robots[" + std::to_string(r) + "]";
     const Plugin* p;
@@ -88,9 +107,24 @@ RunPlan plan_experiment(const bis::v1::Experiment& e,
     } catch (const LoadError& err) {
       throw LoadError(where + ".plugin: " + err.what());
     }
-    for (const auto& a : expand(e.controllers(c), where))
+    const auto& grid = e.controllers(c);
+    std::vector<std::string> only(grid.robots().begin(), grid.robots().end());
+    for (size_t i = 0; i < only.size(); ++i) {
+      const bool known =
+          std::any_of(robots.begin(), robots.end(),
+                      [&](const Point& r) { return robot_name(r) == only[i]; });
+      if (!known) {
+        std::vector<std::string> names;
+        for (const auto& r : robots) names.push_back(robot_name(r));
+        throw FileError(where + ".robots[" + std::to_string(i) + "]: '" +
+                        printable(only[i]) +
+                        "' is not a robot model of this experiment" +
+                        suggestion(only[i], names));
+      }
+    }
+    for (const auto& a : expand(grid, where))
       controllers.push_back(
-          {p, resolve_params(*p, a, where), e.controllers(c).label()});
+          {p, resolve_params(*p, a, where), grid.label(), only});
   }
   if (robots.size() * controllers.size() > kMaxConfigurations)
     throw FileError(file + ": robots x controllers: expected at most " +
@@ -99,6 +133,9 @@ RunPlan plan_experiment(const bis::v1::Experiment& e,
                     std::to_string(robots.size() * controllers.size()));
   for (const auto& r : robots) {
     for (const auto& c : controllers) {
+      if (!c.robots.empty() && std::find(c.robots.begin(), c.robots.end(),
+                                         robot_name(r)) == c.robots.end())
+        continue;
       ConfigSpec spec;
       spec.robot = r.plugin;
       spec.robot_params = r.params;

@@ -98,7 +98,8 @@ Table episode_table(const ResultFile& result) {
   const ConfigColumns config(result);
   Table table;
   config.add_columns(&table.columns);
-  for (const char* name : {"scenario", "seed", "status", "reason"})
+  for (const char* name :
+       {"scenario", "replication", "seed", "status", "reason"})
     table.columns.push_back(name);
   add_metric_columns(&table.columns);
   for (int i = 0; i < result.episodes_size(); ++i) {
@@ -109,6 +110,7 @@ Table episode_table(const ResultFile& result) {
                          "episodes[" + std::to_string(i) + "].configuration"),
         &row);
     row.push_back(e.scenario());
+    row.push_back(static_cast<uint64_t>(e.replication()));
     row.push_back(static_cast<uint64_t>(e.seed()));
     row.push_back(bis::v1::Episode::Status_Name(e.status()));
     row.push_back(e.reason());

@@ -171,9 +171,9 @@ bis::v1::Episode resimulate(const bis::v1::ResultFile& result,
   plan.configs.push_back(
       config_spec(result.configurations(configuration), registry));
   plan.scenarios.push_back(scenario);
-  plan.options_message = result.options();
-  plan.options_message.set_trace(true);
-  plan.options = episode_options(plan.options_message);
+  bis::v1::Options options = result.options();
+  options.set_trace(true);
+  set_options(&plan, options);
   if (plan.options.interactive) plan.human = default_human(registry);
   plan.experiment = result.experiment();
   bis::v1::ResultFile one = execute(plan, 1, nullptr);

@@ -111,7 +111,7 @@ bis::v1::ResultFile coordinate(const MpiSession& session, const RunPlan& plan,
                                const ExecuteOptions& options,
                                const ProgressFn& progress) {
   bis::v1::ResultFile result = result_skeleton(plan);
-  const size_t total = plan.configs.size() * plan.scenarios.size();
+  const size_t total = total_episodes(plan);
   EpisodeCollector episodes(all_episode_indices(plan), options, progress);
   auto store = [&](size_t k, bis::v1::Episode e) {
     episodes.store(k, std::move(e));

@@ -67,10 +67,56 @@ void compute_aggregates(bis::v1::ResultFile* result) {
   }
 }
 
+size_t episodes_per_configuration(const RunPlan& plan) {
+  return plan.scenarios.size() * static_cast<size_t>(plan.replications);
+}
+
+size_t total_episodes(const RunPlan& plan) {
+  return plan.configs.size() * episodes_per_configuration(plan);
+}
+
+EpisodeKey episode_key(const RunPlan& plan, size_t index) {
+  const size_t reps = static_cast<size_t>(plan.replications);
+  const size_t per_config = episodes_per_configuration(plan);
+  return {index / per_config, (index % per_config) / reps, index % reps};
+}
+
+uint64_t episode_seed(const RunPlan& plan, const EpisodeKey& key) {
+  const uint64_t scenario_seed =
+      plan.scenarios.at(key.scenario).scenario.seed();
+  // Replication 0 of per-configuration streams keeps the seeds of results
+  // written before replications existed.
+  uint64_t seed =
+      plan.common_noise
+          ? mix64(scenario_seed ^ 0x636f6d6d6f6e2d31ull)  // "common-1"
+          : episode_seed(scenario_seed,
+                         configuration_id(plan.configs.at(key.configuration)));
+  if (key.replication > 0) seed = mix64(seed ^ mix64(key.replication));
+  return seed;
+}
+
+bis::v1::Episode episode_identity(const RunPlan& plan, size_t index) {
+  const EpisodeKey key = episode_key(plan, index);
+  bis::v1::Episode e;
+  e.set_configuration(static_cast<uint32_t>(key.configuration));
+  e.set_scenario(plan.scenarios.at(key.scenario).scenario.name());
+  e.set_seed(episode_seed(plan, key));
+  e.set_replication(static_cast<uint32_t>(key.replication));
+  return e;
+}
+
+void set_options(RunPlan* plan, const bis::v1::Options& options) {
+  plan->options_message = options;
+  plan->options = episode_options(options);
+  plan->common_noise =
+      options.noise_streams() != bis::v1::Options::PER_CONFIGURATION;
+}
+
 bis::v1::ResultFile result_skeleton(const RunPlan& plan) {
   bis::v1::ResultFile result;
   result.set_schema_version(1);
   result.set_experiment(plan.experiment);
+  result.set_replications(static_cast<uint32_t>(plan.replications));
   *result.mutable_options() = plan.options_message;
   for (const auto& s : plan.scenarios) result.add_scenarios(s.scenario.name());
   for (const auto& c : plan.configs) {
@@ -86,26 +132,28 @@ bis::v1::ResultFile result_skeleton(const RunPlan& plan) {
   return result;
 }
 
-EpisodeRequest episode_request(const RunPlan& plan, size_t c, size_t s) {
-  const ConfigSpec& cfg = plan.configs.at(c);
+EpisodeRequest episode_request(const RunPlan& plan, size_t index) {
+  const EpisodeKey key = episode_key(plan, index);
+  const ConfigSpec& cfg = plan.configs.at(key.configuration);
   EpisodeRequest req;
-  req.scenario = &plan.scenarios.at(s).scenario;
+  req.scenario = &plan.scenarios.at(key.scenario).scenario;
   req.robot = cfg.robot;
   req.robot_params = cfg.robot_params;
   req.controller = cfg.controller;
   req.controller_params = cfg.controller_params;
   req.human = plan.human;
   req.options = plan.options;
-  req.seed = episode_seed(req.scenario->seed(), configuration_id(cfg));
+  req.seed = episode_seed(plan, key);
   return req;
 }
 
 void run_episodes(const RunPlan& plan, const ExecuteOptions& options,
                   const std::vector<size_t>& todo, const FinishFn& finish) {
   if (todo.empty()) return;
-  const size_t n_scen = plan.scenarios.size();
   auto store = [&](size_t k, bis::v1::Episode episode) {
-    episode.set_configuration(static_cast<uint32_t>(k / n_scen));
+    const EpisodeKey key = episode_key(plan, k);
+    episode.set_configuration(static_cast<uint32_t>(key.configuration));
+    episode.set_replication(static_cast<uint32_t>(key.replication));
     finish(k, std::move(episode));
   };
   if (options.isolate) {
@@ -119,8 +167,7 @@ void run_episodes(const RunPlan& plan, const ExecuteOptions& options,
       const size_t i = next.fetch_add(1);
       if (i >= todo.size()) return;
       const size_t k = todo[i];
-      bis::v1::Episode episode =
-          run_episode(episode_request(plan, k / n_scen, k % n_scen));
+      bis::v1::Episode episode = run_episode(episode_request(plan, k));
       std::lock_guard<std::mutex> lock(mutex);
       store(k, std::move(episode));
     }
@@ -134,7 +181,7 @@ void run_episodes(const RunPlan& plan, const ExecuteOptions& options,
 }
 
 std::vector<size_t> all_episode_indices(const RunPlan& plan) {
-  std::vector<size_t> all(plan.configs.size() * plan.scenarios.size());
+  std::vector<size_t> all(total_episodes(plan));
   std::iota(all.begin(), all.end(), size_t{0});
   return all;
 }

@@ -34,7 +34,40 @@ struct RunPlan {
   HumanAgent human;  // interactive mode only
   bis::v1::Options options_message;
   std::string experiment;  // name, for the result file
+  /// Runs of every (configuration, scenario), each with independent noise.
+  int replications = 1;
+  /// Every configuration sees the same noise for a given (scenario,
+  /// replication) (Options.noise_streams COMMON), or its own.
+  bool common_noise = true;
 };
+
+/// Where a global episode index points. Episodes are numbered
+/// configuration-major, then scenario, then replication:
+/// index = (configuration * scenarios + scenario) * replications +
+/// replication.
+struct EpisodeKey {
+  size_t configuration = 0;
+  size_t scenario = 0;
+  size_t replication = 0;
+};
+
+/// Sets the plan's options and everything derived from them (episode
+/// options, noise streams).
+void set_options(RunPlan* plan, const bis::v1::Options& options);
+
+/// Episodes per configuration: scenarios x replications.
+size_t episodes_per_configuration(const RunPlan& plan);
+/// Every episode of a plan: configurations x scenarios x replications.
+size_t total_episodes(const RunPlan& plan);
+/// The configuration, scenario and replication of a global index.
+EpisodeKey episode_key(const RunPlan& plan, size_t index);
+/// The noise seed of an episode: a function of the scenario's seed and the
+/// replication, and with per-configuration streams of the configuration id
+/// too, so no result depends on threads, ranks or order.
+uint64_t episode_seed(const RunPlan& plan, const EpisodeKey& key);
+/// An episode's identity (configuration, scenario, replication, seed)
+/// without its outcome: what a lost or failed episode keeps.
+bis::v1::Episode episode_identity(const RunPlan& plan, size_t index);
 
 /// Stable identifier of a configuration, e.g. "ball3d/ssa{d_min=2,eta=1}":
 /// parameters in declaration order, only those given explicitly.
@@ -54,8 +87,8 @@ struct ExecuteOptions {
   std::filesystem::path worker_binary;  // the `bis` binary
   std::string plugins;                  // what workers load (--plugins)
   double episode_timeout = 60;
-  /// Episodes already finished (e.g. from a journal), by index
-  /// (configuration * scenario count + scenario); they are not run again.
+  /// Episodes already finished (e.g. from a journal), by global index (see
+  /// EpisodeKey); they are not run again.
   std::unordered_map<size_t, bis::v1::Episode> finished;
   /// Called with (index, episode) after each episode that was run, one call
   /// at a time.
@@ -66,14 +99,14 @@ struct ExecuteOptions {
 /// episode, one call at a time.
 using FinishFn = std::function<void(size_t, bis::v1::Episode)>;
 
-/// Runs the episodes `todo` (global indices: configuration * scenario count
-/// + scenario) of a plan on `options.jobs` threads, or isolated worker
-/// processes, and hands each to `finish` with its configuration set. The
-/// building block of execute(), shards and MPI ranks.
+/// Runs the episodes `todo` (global indices, see EpisodeKey) of a plan on
+/// `options.jobs` threads, or isolated worker processes, and hands each to
+/// `finish` with its configuration set. The building block of execute(), shards
+/// and MPI ranks.
 void run_episodes(const RunPlan& plan, const ExecuteOptions& options,
                   const std::vector<size_t>& todo, const FinishFn& finish);
 
-/// 0 .. configurations x scenarios - 1: every episode of a plan.
+/// 0 .. total_episodes(plan) - 1: every episode of a plan.
 std::vector<size_t> all_episode_indices(const RunPlan& plan);
 
 /// The episodes one process is responsible for, by global index: those
@@ -104,8 +137,8 @@ class EpisodeCollector {
   std::mutex mutex_;
 };
 
-/// Runs every (configuration, scenario) episode and returns the result
-/// file, episodes ordered by configuration then scenario so the content
+/// Runs every (configuration, scenario, replication) episode and returns the
+/// result file, episodes ordered by global index so the content
 /// does not depend on `jobs` or isolation. Fills everything but the
 /// provenance.
 bis::v1::ResultFile execute(const RunPlan& plan, const ExecuteOptions& options,
@@ -116,11 +149,11 @@ bis::v1::ResultFile execute(const RunPlan& plan, int jobs,
                             const ProgressFn& progress);
 
 /// The result file without episodes and aggregates: experiment, options,
-/// scenario names and configurations.
+/// replications, scenario names and configurations.
 bis::v1::ResultFile result_skeleton(const RunPlan& plan);
 
-/// The request of episode (configuration `c`, scenario `s`) of a plan.
-EpisodeRequest episode_request(const RunPlan& plan, size_t c, size_t s);
+/// The request of the episode with global index `index` of a plan.
+EpisodeRequest episode_request(const RunPlan& plan, size_t index);
 
 /// Recomputes the per-configuration means over OK episodes.
 void compute_aggregates(bis::v1::ResultFile* result);

@@ -19,6 +19,7 @@ std::string inputs_of(const bis::v1::ResultFile& r) {
   inputs.set_schema_version(r.schema_version());
   inputs.set_experiment(r.experiment());
   *inputs.mutable_options() = r.options();
+  inputs.set_replications(r.replications());
   *inputs.mutable_scenarios() = r.scenarios();
   *inputs.mutable_configurations() = r.configurations();
   return serialize_deterministic(inputs);
@@ -32,6 +33,7 @@ std::string first_difference(const bis::v1::ResultFile& a,
   if (serialize_deterministic(a.options()) !=
       serialize_deterministic(b.options()))
     return "options";
+  if (a.replications() != b.replications()) return "replications";
   if (a.scenarios_size() != b.scenarios_size()) return "scenarios";
   for (int i = 0; i < a.scenarios_size(); ++i)
     if (a.scenarios(i) != b.scenarios(i))
@@ -81,7 +83,7 @@ bis::v1::ResultFile execute_shard(const RunPlan& plan,
                                   const ExecuteOptions& options, ShardSpec spec,
                                   const ProgressFn& progress) {
   bis::v1::ResultFile result = result_skeleton(plan);
-  const size_t total = plan.configs.size() * plan.scenarios.size();
+  const size_t total = total_episodes(plan);
   const std::vector<size_t> mine = shard_indices(total, spec);
   EpisodeCollector episodes(mine, options, progress);
   run_episodes(
@@ -137,13 +139,15 @@ bis::v1::ResultFile merge_shards(const std::vector<NamedShard>& shards) {
                      " is also " + by_index[s.index()]->first);
     by_index[s.index()] = &named;
   }
+  const size_t per_config = static_cast<size_t>(first.scenarios_size()) *
+                            std::max<size_t>(1, first.replications());
   const size_t expected_total =
-      static_cast<size_t>(first.configurations_size()) *
-      static_cast<size_t>(first.scenarios_size());
+      static_cast<size_t>(first.configurations_size()) * per_config;
   if (total != expected_total)
-    fail(first_name,
-         "shard.total_episodes: expected " + std::to_string(expected_total) +
-             " (configurations x scenarios), got " + std::to_string(total));
+    fail(first_name, "shard.total_episodes: expected " +
+                         std::to_string(expected_total) +
+                         " (configurations x scenarios x replications), got " +
+                         std::to_string(total));
   for (uint32_t i = 0; i < count; ++i)
     if (by_index[i] == nullptr)
       throw FileError("merge: shard.index: shard " + shard_name({i, count}) +
@@ -168,7 +172,7 @@ bis::v1::ResultFile merge_shards(const std::vector<NamedShard>& shards) {
                        "]: expected a distinct index of shard " +
                        shard_name(spec) + " below " + std::to_string(total) +
                        ", got " + std::to_string(k));
-      const size_t config = k / static_cast<size_t>(first.scenarios_size());
+      const size_t config = k / per_config;
       if (r.episodes(i).configuration() != config)
         fail(name, "episodes[" + std::to_string(i) +
                        "].configuration: expected " + std::to_string(config) +

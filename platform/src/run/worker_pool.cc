@@ -227,7 +227,6 @@ std::string signal_name(int sig) {
 void run_isolated(const RunPlan& plan, const std::vector<size_t>& todo,
                   const ExecuteOptions& options,
                   const std::function<void(size_t, bis::v1::Episode)>& finish) {
-  const size_t n_scen = plan.scenarios.size();
   const std::string plan_bytes = plan_message(plan);
   const auto limit = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(options.episode_timeout));
@@ -241,11 +240,7 @@ void run_isolated(const RunPlan& plan, const std::vector<size_t>& todo,
   auto lost = [&](const Worker& w, bis::v1::Episode::Status status,
                   const std::string& reason) {
     const size_t k = w.task;
-    const auto& scenario = plan.scenarios[k % n_scen].scenario;
-    bis::v1::Episode e;
-    e.set_scenario(scenario.name());
-    e.set_seed(episode_seed(scenario.seed(),
-                            configuration_id(plan.configs[k / n_scen])));
+    bis::v1::Episode e = episode_identity(plan, k);
     e.set_status(status);
     e.set_reason(reason);
     e.mutable_timing()->set_episode_seconds(
@@ -268,8 +263,8 @@ void run_isolated(const RunPlan& plan, const std::vector<size_t>& todo,
       w.started = Clock::now();
       w.deadline = w.started + limit;
       std::string task;
-      put_u32(&task, static_cast<uint32_t>(w.task / n_scen));
-      put_u32(&task, static_cast<uint32_t>(w.task % n_scen));
+      put_u32(&task, static_cast<uint32_t>(w.task & 0xffffffffu));
+      put_u32(&task, static_cast<uint32_t>(uint64_t{w.task} >> 32));
       write_all(w.to, task.data(), task.size());
     }
     fds.clear();
@@ -347,8 +342,9 @@ int worker_main(const std::string& plugins, int in_fd, int out_fd) {
       throw std::runtime_error("malformed plan");
     RunPlan plan;
     plan.experiment = skeleton.experiment();
-    plan.options_message = skeleton.options();
-    plan.options = episode_options(skeleton.options());
+    set_options(&plan, skeleton.options());
+    plan.replications =
+        std::max<int>(1, static_cast<int>(skeleton.replications()));
     for (const auto& c : skeleton.configurations()) {
       ConfigSpec spec;
       spec.robot = &registry.get(c.robot(), BIS_KIND_ROBOT);
@@ -370,8 +366,9 @@ int worker_main(const std::string& plugins, int in_fd, int out_fd) {
     if (plan.options.interactive) plan.human = default_human(registry);
     char task[8];
     while (read_exact(in_fd, task, sizeof(task))) {
-      const uint32_t c = get_u32(task), s = get_u32(task + 4);
-      const bis::v1::Episode e = run_episode(episode_request(plan, c, s));
+      // The task is the episode's global index, low 32 bits first.
+      const size_t k = get_u32(task) | (uint64_t{get_u32(task + 4)} << 32);
+      const bis::v1::Episode e = run_episode(episode_request(plan, k));
       std::string out;
       put_frame(&out, serialize_deterministic(e));
       if (!write_all(out_fd, out.data(), out.size())) return 0;
