@@ -67,8 +67,9 @@ RunPlan plan_experiment(const bis::v1::Experiment& e,
   plan.experiment = e.name().empty() ? path.stem().string() : e.name();
   set_options(&plan, e.options());
   if (e.replications() > kMaxReplications)
-    throw FileError(file + ": replications: expected at most " +
-                    std::to_string(kMaxReplications) + ", got " +
+    throw FileError(file + ": replications: expected 1 to " +
+                    std::to_string(kMaxReplications) +
+                    " runs per (configuration, scenario), got " +
                     std::to_string(e.replications()));
   plan.replications = std::max<int>(1, static_cast<int>(e.replications()));
   struct Point {
@@ -86,7 +87,7 @@ RunPlan plan_experiment(const bis::v1::Experiment& e,
   auto suggestion = [](const std::string& name,
                        const std::vector<std::string>& names) {
     const std::string near = nearest_name(name, names);
-    return near.empty() ? std::string() : " (did you mean '" + near + "'?)";
+    return near.empty() ? std::string() : "; did you mean '" + near + "'?";
   };
   for (int r = 0; r < e.robots_size(); ++r) {
     const std::string where = file + ": robots[" + std::to_string(r) + "]";
