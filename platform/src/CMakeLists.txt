@@ -19,7 +19,11 @@ add_library(bis_host STATIC
   analysis/hybrid_score.cc
   analysis/method_analysis.cc
   analysis/method_points.cc
+  analysis/reference_comparison.cc
   analysis/score_table.cc
+  analysis/track_analysis.cc
+  analysis/track_report.cc
+  analysis/uncertainty.cc
   diff/result_diff.cc
   experiment/experiment_plan.cc
   export/result_table.cc
@@ -34,11 +38,13 @@ add_library(bis_host STATIC
   metrics/episode_metrics.cc
   results/fingerprint.cc
   results/provenance.cc
+  results/result_merge.cc
   run/journal.cc
   run/run_plan.cc
   run/shard.cc
   run/worker_pool.cc
   scenario/generator.cc
+  scenario/original_import.cc
   scenario/scenario_set.cc
   sim/agent.cc
   sim/episode.cc

@@ -3,7 +3,8 @@ add_executable(bis
   main.cc commands.cc common_flags.cc summary.cc
   cmd_diff.cc cmd_export.cc
   cmd_generate.cc cmd_plugins.cc cmd_run.cc cmd_sweep.cc cmd_leaderboard.cc cmd_frontier.cc)
-target_sources(bis PRIVATE cmd_report.cc cmd_replay.cc cmd_merge.cc)
+target_sources(bis PRIVATE cmd_report.cc cmd_replay.cc cmd_merge.cc
+  cmd_import_original.cc)
 target_link_libraries(bis PRIVATE bis_host gflags)
 target_include_directories(bis PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(bis PRIVATE BIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -26,6 +26,7 @@ const std::vector<Command>& commands();
 int run_plugins(const std::vector<std::string>& args);
 int run_run(const std::vector<std::string>& args);
 int run_generate(const std::vector<std::string>& args);
+int run_import_original(const std::vector<std::string>& args);
 int run_diff(const std::vector<std::string>& args);
 int run_export(const std::vector<std::string>& args);
 int run_sweep(const std::vector<std::string>& args);

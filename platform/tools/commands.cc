@@ -15,6 +15,10 @@ const std::vector<Command>& commands() {
       {"generate", "generate a scenario set (goals and the human's motion)",
        "bis generate --count=N --seconds=S --fps=F --seed=K --out=DIR",
        "tools/cmd_generate.cc", "plugins,out,format", &run_generate},
+      {"import-original",
+       "convert the original benchmark's recorded scenarios (data_K.json)",
+       "bis import-original DIR --out=OUTDIR [--force]",
+       "tools/cmd_import_original.cc", "out,force", &run_import_original},
       {"sweep", "run every configuration of an experiment on all cores",
        "bis sweep --experiment=FILE --out=FILE.binpb [--jobs=N] [--force] "
        "[--resume] [--shard=i/N] [--isolate] [--episode_timeout=60s]; "

@@ -29,6 +29,8 @@ bis_add_host_test(host_cli_test SOURCES cli_test.cc)
 # Each carries the label host_<name> (ctest -L host_diff).
 bis_add_gtest(host_analysis_test SOURCES analysis_test.cc LIBS bis_host
               LABELS host_analysis)
+bis_add_gtest(host_uncertainty_test SOURCES uncertainty_test.cc LIBS bis_host
+              LABELS host_analysis)
 foreach(t diff export)
   bis_add_gtest(host_${t}_test SOURCES ${t}_test.cc
                 $<$<STREQUAL:${t},diff>:diff_cli_test.cc> LIBS bis_host
@@ -55,3 +57,13 @@ endforeach()
 # tests/screenshots of the build folder).
 bis_add_host_test(host_report_test SOURCES report_test.cc)
 bis_add_host_test(host_episode_test SOURCES episode_test.cc)
+# The original benchmark's scenarios: bis import-original and scenarios/original.
+bis_add_host_test(host_original_import_test SOURCES original_import_test.cc)
+# Fidelity: the Table I experiment against the original benchmark's result
+# for every configuration (ctest -L fidelity; about a minute on two cores,
+# ten times that at -O1 under the sanitizers, whose build leaves it out: the
+# sweep's code paths are all run there by the smoke, fault and shard tests).
+if(NOT BIS_SANITIZE)
+  bis_add_host_test(host_fidelity_test SOURCES fidelity_test.cc
+                    LABELS fidelity)
+endif()
