@@ -15,7 +15,7 @@ configure_file(build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.h @ONLY)
 
 add_library(bis_host STATIC
   analysis/frontier.cc
-  analysis/leaderboard_report.cc
+  analysis/paper_table.cc
   analysis/hybrid_score.cc
   analysis/method_analysis.cc
   analysis/method_points.cc

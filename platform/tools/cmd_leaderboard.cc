@@ -1,27 +1,170 @@
-// bis leaderboard: the paper's hybrid-score table from a real sweep.
+// bis leaderboard: the paper's hybrid-score table from real sweeps, track by
+// track (the reproduction of Table I, then the platform's own track), every
+// score with its uncertainty, and any third party's method joined in.
 #include <gflags/gflags.h>
+#include <google/protobuf/text_format.h>
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <optional>
 
-#include "analysis/leaderboard_report.h"
-#include "analysis/method_analysis.h"
+#include "analysis/track_report.h"
 #include "command.h"
 #include "io/proto_io.h"
+#include "results/result_merge.h"
 
 DECLARE_string(plugins);
 DECLARE_bool(force);
 DECLARE_int32(jobs);
 DECLARE_string(experiment);
-DEFINE_string(results, "results/paper.binpb",
-              "Result file of the sweep: reused when its inputs match, else "
-              "written");
-DEFINE_string(markdown, "results/leaderboard.md",
-              "Where to write the leaderboard in Markdown");
-DEFINE_string(report, "results/report.html",
-              "Where to write the HTML report with the figures (empty: none)");
+DEFINE_string(results, "results",
+              "Folder of the tracks' result files (NAME.binpb per experiment, "
+              "reused when their inputs match, else written), of the "
+              "leaderboard (leaderboard.md) and the reports; or, with one "
+              "experiment, its result file (the rest goes beside it)");
+DEFINE_string(markdown, "",
+              "Where to write the leaderboard in Markdown (default: "
+              "leaderboard.md beside the results)");
+DEFINE_string(report, "",
+              "Where to write the HTML report of the first track (default: "
+              "report.html beside the results; further tracks get "
+              "report_NAME.html); 'none' for no report");
+DEFINE_string(contender, "",
+              "An experiment whose controllers (with their grids, and the "
+              "robot models it names) join every track: swept on the track's "
+              "scenarios with its options and replications, and ranked with "
+              "the same statistics");
+DEFINE_string(contender_results, "",
+              "Result files (comma-separated) of further configurations of a "
+              "track's experiment; each joins the track whose scenarios, "
+              "replications and options it shares");
+DEFINE_int32(resamples, 2000, "Bootstrap resamples of the scenarios");
+DEFINE_int32(splits, 200,
+             "Random half/half splits for the held-out (selection-corrected) "
+             "score");
 
 namespace bis::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> split_commas(const std::string& text) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t end = std::min(text.find(',', start), text.size());
+    if (end > start) out.push_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  return out;
+}
+
+// Where a track's files go.
+struct Outputs {
+  fs::path folder;
+  std::optional<fs::path> single_result;  // --results named a file
+  fs::path result_of(const std::string& name) const {
+    return single_result ? *single_result : folder / (name + ".binpb");
+  }
+};
+
+Outputs outputs(size_t tracks) {
+  Outputs o;
+  const fs::path given(FLAGS_results);
+  if (host::is_binary_path(given) || given.extension() == ".txtpb") {
+    if (tracks != 1)
+      throw host::FileError(
+          "--results: expected a folder when there are " +
+          std::to_string(tracks) +
+          " experiments (a result file takes one --experiment)");
+    o.single_result = given;
+    o.folder =
+        given.parent_path().empty() ? fs::path(".") : given.parent_path();
+  } else {
+    o.folder = given;
+  }
+  std::error_code ec;
+  fs::create_directories(o.folder, ec);
+  return o;
+}
+
+// Writes a track's sweep result where the leaderboard keeps it: replaced
+// when its inputs changed and it was written by a leaderboard; a file from
+// elsewhere is replaced only with --force.
+void store_result(const bis::v1::ResultFile& result, const fs::path& path) {
+  if (!fs::exists(path)) {
+    host::write_proto(path, result, false);
+    return;
+  }
+  bis::v1::ResultFile old;
+  bool ours = FLAGS_force;
+  try {
+    host::read_proto(path, &old);
+    ours = ours ||
+           old.provenance().command().find(" leaderboard") != std::string::npos;
+  } catch (const std::exception&) {
+  }
+  if (old.provenance().input_fingerprint() ==
+      result.provenance().input_fingerprint())
+    return;
+  if (!ours)
+    throw host::FileError(path.string() +
+                          ": exists and was not written by bis leaderboard "
+                          "(pass --force to replace it)");
+  host::write_proto(path, result, true);
+}
+
+// The contender's controllers on a track: the track's experiment with the
+// contender's controllers (and robot models, where it names any), written
+// beside the results so that the run is reproducible and its result cached.
+// Empty when the contender names none of the track's models.
+std::optional<fs::path> contender_experiment(const fs::path& track_file,
+                                             const bis::v1::Experiment& track,
+                                             const bis::v1::Experiment& c,
+                                             const std::string& c_name,
+                                             const Outputs& out) {
+  bis::v1::Experiment e = track;
+  e.set_name(track.name() + "+" + c_name);
+  e.clear_title();
+  e.clear_controllers();
+  for (const auto& grid : c.controllers()) *e.add_controllers() = grid;
+  if (c.robots_size() > 0) {
+    e.clear_robots();
+    for (const auto& r : c.robots())
+      for (const auto& t : track.robots())
+        if (t.plugin() == r.plugin() && t.label() == r.label())
+          *e.add_robots() = t;
+    if (e.robots_size() == 0) return std::nullopt;
+  }
+  const fs::path scenarios(track.scenarios());
+  e.set_scenarios(scenarios.is_absolute()
+                      ? scenarios.string()
+                      : fs::absolute(track_file.parent_path() / scenarios)
+                            .lexically_normal()
+                            .string());
+  const fs::path path = out.folder / (e.name() + ".experiment");
+  std::string body;
+  google::protobuf::TextFormat::PrintToString(e, &body);
+  const std::string text = "# Written by bis leaderboard: " + c_name +
+                           " on the track " + track.name() + ".\n" + body;
+  // Rewritten only when it changes: its bytes are part of the input
+  // fingerprint, and an unchanged file keeps the cached result valid.
+  std::ifstream in(path, std::ios::binary);
+  const std::string old((std::istreambuf_iterator<char>(in)),
+                        std::istreambuf_iterator<char>());
+  if (old != text) host::write_text_file(path, text, true);
+  return path;
+}
+
+struct Track {
+  fs::path experiment;
+  bis::v1::Experiment spec;
+  bis::v1::ResultFile result;
+};
+
+}  // namespace
 
 int run_leaderboard(const std::vector<std::string>& args) {
   if (!args.empty()) {
@@ -29,56 +172,113 @@ int run_leaderboard(const std::vector<std::string>& args) {
                  args[0].c_str());
     return kExitUsage;
   }
-  const std::string experiment =
-      FLAGS_experiment.empty() ? bundled_scenarios_dir() + "/paper.experiment"
-                               : FLAGS_experiment;
+  std::vector<std::string> experiments = split_commas(FLAGS_experiment);
+  if (experiments.empty())
+    experiments = {bundled_scenarios_dir() + "/table1.experiment",
+                   bundled_scenarios_dir() + "/paper.experiment"};
   try {
+    if (FLAGS_resamples < 1)
+      throw std::invalid_argument("--resamples: expected at least 1");
+    if (FLAGS_splits < 0)
+      throw std::invalid_argument("--splits: expected 0 or more");
     const int jobs = jobs_or_cores(FLAGS_jobs);
-    const auto result =
-        sweep_experiment(experiment, FLAGS_plugins, jobs, FLAGS_results);
-    const auto robots = host::analyze_results(result);
-    const std::string markdown = host::leaderboard_markdown(result, robots);
-    // The sweep's own result file is replaced when its inputs changed; a
-    // file from elsewhere is not, unless --force.
-    bool replace = FLAGS_force;
-    if (std::filesystem::exists(FLAGS_results)) {
-      bis::v1::ResultFile old;
-      try {
-        host::read_proto(FLAGS_results, &old);
-        replace = replace || old.provenance().command().find(" leaderboard") !=
-                                 std::string::npos;
-      } catch (const std::exception&) {
-      }
-      if (old.provenance().input_fingerprint() !=
-          result.provenance().input_fingerprint()) {
-        if (!replace)
-          throw host::FileError(FLAGS_results +
-                                ": exists and was not written by bis "
-                                "leaderboard (pass --force to replace it)");
-        host::write_proto(FLAGS_results, result, true);
-      }
-    } else {
-      host::write_proto(FLAGS_results, result, false);
+    const Outputs out = outputs(experiments.size());
+    std::vector<Track> tracks;
+    for (const auto& path : experiments) {
+      Track t;
+      t.experiment = path;
+      host::read_proto(path, &t.spec);
+      if (t.spec.name().empty()) t.spec.set_name(fs::path(path).stem());
+      t.result = sweep_experiment(path, FLAGS_plugins, jobs,
+                                  out.result_of(t.spec.name()).string());
+      store_result(t.result, out.result_of(t.spec.name()));
+      tracks.push_back(std::move(t));
     }
-    host::write_text_file(FLAGS_markdown, markdown, true);
-    if (!FLAGS_report.empty())
-      write_experiment_report(result, experiment, FLAGS_plugins, FLAGS_report);
+    // Contenders join after every track's own result is stored, so the
+    // cached track results stay the experiments' own.
+    if (!FLAGS_contender.empty()) {
+      bis::v1::Experiment c;
+      host::read_proto(FLAGS_contender, &c);
+      const std::string c_name = c.name().empty()
+                                     ? fs::path(FLAGS_contender).stem().string()
+                                     : c.name();
+      if (c.controllers_size() == 0)
+        throw host::FileError(FLAGS_contender +
+                              ": controllers: expected at least one");
+      for (auto& t : tracks) {
+        const auto path =
+            contender_experiment(t.experiment, t.spec, c, c_name, out);
+        if (!path) continue;
+        const fs::path result_path =
+            out.folder / (path->stem().string() + ".binpb");
+        const auto extra = sweep_experiment(path->string(), FLAGS_plugins, jobs,
+                                            result_path.string());
+        store_result(extra, result_path);
+        host::append_configurations(&t.result, extra, result_path.string());
+      }
+    }
+    for (const auto& file : split_commas(FLAGS_contender_results)) {
+      bis::v1::ResultFile extra;
+      host::read_proto(file, &extra);
+      Track* home = nullptr;
+      for (auto& t : tracks)
+        if (host::incompatibility(t.result, extra).empty()) home = &t;
+      if (home == nullptr)
+        throw host::FileError(
+            file +
+            ": scenarios, replications or options: expected those of one "
+            "of the tracks (" +
+            std::to_string(tracks.size()) + " experiments)");
+      host::append_configurations(&home->result, extra, file);
+    }
+
+    host::UncertaintyOptions stats;
+    stats.resamples = FLAGS_resamples;
+    stats.splits = FLAGS_splits;
+    std::vector<host::TrackAnalysis> analyses;
+    for (const auto& t : tracks)
+      analyses.push_back(host::analyze_track(
+          t.result, t.spec.title().empty() ? t.spec.name() : t.spec.title(),
+          t.spec.paper_table(), stats));
+    const fs::path markdown = FLAGS_markdown.empty()
+                                  ? out.folder / "leaderboard.md"
+                                  : fs::path(FLAGS_markdown);
+    host::write_text_file(markdown, host::tracks_markdown(analyses), true);
+    const fs::path json =
+        markdown.parent_path() / (markdown.stem().string() + ".json");
+    host::write_text_file(json, host::leaderboard_json(analyses), true);
+    std::vector<std::string> reports;
+    if (FLAGS_report != "none") {
+      const fs::path first = FLAGS_report.empty() ? out.folder / "report.html"
+                                                  : fs::path(FLAGS_report);
+      for (size_t i = 0; i < tracks.size(); ++i) {
+        const fs::path path =
+            i == 0 ? first
+                   : first.parent_path() /
+                         (first.stem().string() + "_" + tracks[i].spec.name() +
+                          first.extension().string());
+        reports.push_back(write_experiment_report(
+            tracks[i].result, tracks[i].experiment.string(), FLAGS_plugins,
+            path.string()));
+      }
+    }
     std::printf(
-        "Hybrid scores (max mean efficiency with < 0.05 collisions per "
-        "episode) of %s: %d scenarios, %d configurations\n\n%s",
-        result.experiment().c_str(), result.scenarios_size(),
-        result.configurations_size(),
-        host::score_table_text(
-            host::hybrid_score_table(robots, host::HybridRule::kBis))
-            .c_str());
-    std::printf("\nStrict variant (no collision at all):\n%s",
-                host::score_table_text(
-                    host::hybrid_score_table(robots, host::HybridRule::kStrict))
-                    .c_str());
-    std::printf("\nresult: %s\nleaderboard: %s\n", FLAGS_results.c_str(),
-                FLAGS_markdown.c_str());
-    if (!FLAGS_report.empty())
-      std::printf("report: %s\n", FLAGS_report.c_str());
+        "Hybrid score: the largest mean efficiency over a method's grid among "
+        "configurations with < 0.05 collisions per episode; 95%% bootstrap "
+        "interval over scenarios (%d resamples); P(best): probability of the "
+        "model's highest score; held-out: chosen on half the scenarios, "
+        "scored on the other half; ! the paper's value lies outside our "
+        "interval.\n",
+        stats.resamples);
+    for (const auto& a : analyses)
+      std::printf("\n%s", host::track_text(a).c_str());
+    std::printf("\n");
+    for (const auto& t : tracks)
+      std::printf("result: %s\n",
+                  out.result_of(t.spec.name()).string().c_str());
+    std::printf("leaderboard: %s, %s\n", markdown.string().c_str(),
+                json.string().c_str());
+    for (const auto& r : reports) std::printf("report: %s\n", r.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bis leaderboard: %s\n", e.what());
     return kExitUsage;

@@ -29,9 +29,11 @@ const std::vector<Command>& commands() {
        "bis merge SHARD.binpb... --out=FILE.binpb [--force]",
        "tools/cmd_merge.cc", "out,force", &run_merge},
       {"leaderboard",
-       "the paper's hybrid-score table from a sweep of its experiment",
-       "bis leaderboard [--experiment=FILE] [--results=FILE] "
-       "[--markdown=FILE] [--report=FILE] [--jobs=N] [--force]",
+       "the paper's hybrid-score table, track by track, with uncertainty",
+       "bis leaderboard [--experiment=FILE,...] [--results=DIR|FILE] "
+       "[--contender=FILE.experiment] [--contender_results=FILE,...] "
+       "[--markdown=FILE] [--report=FILE|none] [--resamples=N] [--splits=N] "
+       "[--jobs=N] [--force]",
        "tools/cmd_leaderboard.cc", "plugins,force,jobs,experiment",
        &run_leaderboard},
       {"report", "an offline HTML page with the paper's figures for a result",

@@ -31,6 +31,8 @@ bis_add_gtest(host_analysis_test SOURCES analysis_test.cc LIBS bis_host
               LABELS host_analysis)
 bis_add_gtest(host_uncertainty_test SOURCES uncertainty_test.cc LIBS bis_host
               LABELS host_analysis)
+bis_add_host_test(host_reference_comparison_test
+                  SOURCES reference_comparison_test.cc LABELS host_analysis)
 foreach(t diff export)
   bis_add_gtest(host_${t}_test SOURCES ${t}_test.cc
                 $<$<STREQUAL:${t},diff>:diff_cli_test.cc> LIBS bis_host
@@ -57,6 +59,8 @@ endforeach()
 # tests/screenshots of the build folder).
 bis_add_host_test(host_report_test SOURCES report_test.cc)
 bis_add_host_test(host_episode_test SOURCES episode_test.cc)
+# bis leaderboard: tracks, statistics, contenders (the example controller).
+bis_add_host_test(host_leaderboard_test SOURCES leaderboard_test.cc)
 # The original benchmark's scenarios: bis import-original and scenarios/original.
 bis_add_host_test(host_original_import_test SOURCES original_import_test.cc)
 # Fidelity: the Table I experiment against the original benchmark's result
@@ -67,3 +71,6 @@ if(NOT BIS_SANITIZE)
   bis_add_host_test(host_fidelity_test SOURCES fidelity_test.cc
                     LABELS fidelity)
 endif()
+# What controllers are told about the human under estimation and
+# frame_timing (GROUND_TRUTH, BIS_LOOKAHEAD).
+bis_add_host_test(host_bis_semantics_test SOURCES bis_semantics_test.cc)

@@ -101,9 +101,14 @@ bool is_binary_path(const std::filesystem::path& path) {
 
 void read_proto(const std::filesystem::path& path,
                 google::protobuf::Message* message) {
+  // Anything that can be read is read (a pipe or /dev/null too): only a
+  // missing path or a folder is refused here.
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status))
     throw FileError(path.string() + ": no such file");
+  if (std::filesystem::is_directory(status))
+    throw FileError(path.string() + ": is a folder, expected a file");
   const std::string data = read_all(path);
   message->Clear();
   if (is_binary_path(path)) {

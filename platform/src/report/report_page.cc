@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <map>
 
-#include "analysis/leaderboard_report.h"
+#include "analysis/paper_table.h"
 #include "analysis/score_table.h"
 #include "loader/params.h"
 #include "report/plot.h"
