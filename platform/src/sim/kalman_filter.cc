@@ -126,6 +126,7 @@ struct KalmanFilter::Track {
   double measurement_var = 0, control_var = 0;
   MatN a, b;
   std::vector<double> steps;  // per step: K (n x n), then P (n x n)
+  bool replayed = false;      // some filter has followed it from memory
   int count() const { return static_cast<int>(steps.size() / (2 * n * n)); }
   const double* gain(int k) const { return steps.data() + 2 * n * n * k; }
   const double* covariance(int k) const { return gain(k) + n * n; }
@@ -143,26 +144,34 @@ bool same(const MatN& x, const MatN& y) {
          std::memcmp(x.data(), y.data(), sizeof(double) * x.size()) == 0;
 }
 
-KalmanFilter::Track* find_track(Eigen::Index n, double measurement_var,
-                                double control_var, const MatN& a,
-                                const MatN& b) {
-  thread_local std::vector<std::unique_ptr<KalmanFilter::Track>> tracks;
+// This thread's sequences. Filters hold them by shared_ptr, so dropping one
+// from the table never pulls it from under a filter that follows it.
+std::vector<std::shared_ptr<KalmanFilter::Track>>& thread_tracks() {
+  thread_local std::vector<std::shared_ptr<KalmanFilter::Track>> tracks;
+  return tracks;
+}
+
+std::shared_ptr<KalmanFilter::Track> find_track(Eigen::Index n,
+                                                double measurement_var,
+                                                double control_var,
+                                                const MatN& a, const MatN& b) {
+  auto& tracks = thread_tracks();
   for (auto& t : tracks) {
     if (t->n == n && t->nu == b.cols() &&
         t->measurement_var == measurement_var &&
         t->control_var == control_var && same(t->a, a) && same(t->b, b))
-      return t.get();
+      return t;
   }
   if (tracks.size() >= kMaxTracks) return nullptr;
-  auto t = std::make_unique<KalmanFilter::Track>();
+  auto t = std::make_shared<KalmanFilter::Track>();
   t->n = n;
   t->nu = b.cols();
   t->measurement_var = measurement_var;
   t->control_var = control_var;
   t->a = a;
   t->b = b;
-  tracks.push_back(std::move(t));
-  return tracks.back().get();
+  tracks.push_back(t);
+  return t;
 }
 
 void predict_covariance(MatN* p, const MatN& a, const MatN& b, double var) {
@@ -239,8 +248,7 @@ void KalmanFilter::predict(const VecN& predicted_mean, const MatN& a,
     pending_ = true;  // the update replays or extends the sequence
     return;
   }
-  track_ = nullptr;  // A or B changed: compute from here on
-  own_ = true;
+  leave_track();  // A or B changed: compute from here on
   predict_covariance(&covariance_, a, b, control_var_);
 }
 
@@ -256,6 +264,7 @@ void KalmanFilter::update(const VecN& measurement) {
       // Replay: covariance_ holds P_{k-1}, the same as the sequence's.
       const double* p = track_->covariance(step_);
       std::copy(p, p + n * n, covariance_.data());
+      track_->replayed = true;
       add_gain(&mean_, track_->gain(step_), innovation);
       ++step_;
       return;
@@ -268,8 +277,7 @@ void KalmanFilter::update(const VecN& measurement) {
       track_->steps.insert(track_->steps.end(), covariance_.data(),
                            covariance_.data() + n * n);
     } else {
-      track_ = nullptr;
-      own_ = true;
+      leave_track();
     }
     ++step_;
   } else {
@@ -277,6 +285,16 @@ void KalmanFilter::update(const VecN& measurement) {
     ++step_;
   }
   add_gain(&mean_, gain_.data(), innovation);
+}
+
+void KalmanFilter::leave_track() {
+  if (track_ != nullptr && !track_->replayed) {
+    auto& tracks = thread_tracks();
+    tracks.erase(std::remove(tracks.begin(), tracks.end(), track_),
+                 tracks.end());
+  }
+  track_ = nullptr;
+  own_ = true;
 }
 
 void discretize(const MatN& f_jacobian, const MatN& g, double dt, MatN* a,

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 
 #include "bis/plugin.hpp"
 
@@ -46,6 +47,13 @@ class KalmanFilter {
   struct Track;
 
  private:
+  // Leaves the shared sequence; one nobody has replayed is dropped, so a
+  // model whose A changes every episode (the unicycle) does not fill the
+  // thread's table and shut later models out of replaying.
+  void leave_track();
+
+ public:
+ private:
   VecN mean_;
   MatN covariance_;
   MatN gain_;
@@ -55,7 +63,7 @@ class KalmanFilter {
   // The shared sequence this filter follows (null: computing on its own),
   // the number of updates done, and whether a predict on the sequence's A
   // and B awaits its update.
-  Track* track_ = nullptr;
+  std::shared_ptr<Track> track_;
   int step_ = 0;
   bool pending_ = false;
   bool own_ = false;  // left (or never found) a sequence: no more lookups
