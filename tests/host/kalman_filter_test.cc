@@ -109,5 +109,39 @@ TEST(KalmanFilter, SharedSequencesMatchComputingBitForBit) {
   }
 }
 
+// A model whose linearisation changes every episode (the unicycle) must not
+// use up the thread's table of sequences: a double integrator filtered after
+// many such episodes still finds (and then replays) its sequence.
+TEST(KalmanFilter, ModelsWithChangingAKeepNoSequences) {
+  const int n = 4;
+  MatN f = MatN::Zero(n, n), g = MatN::Zero(n, 2), a, b;
+  f.block(0, 2, 2, 2).setIdentity();
+  g.block(2, 0, 2, 2).setIdentity();
+  VecN z = VecN::Zero(n);
+  for (int episode = 0; episode < 100; ++episode) {
+    KalmanFilter changing;
+    changing.reset(z, 0.03, 0.03, 0);
+    MatN fa = f;
+    fa(0, 1) = 1.0 + 1e-3 * episode;  // a new A in every episode...
+    for (int k = 1; k < 5; ++k) {
+      fa(1, 0) = 1e-3 * k;  // ...and at every step
+      discretize(fa, g, 0.05, &a, &b);
+      changing.predict(changing.mean(), a, b);
+      changing.update(z);
+    }
+    EXPECT_FALSE(changing.on_shared_sequence());
+  }
+  discretize(f, g, 0.05, &a, &b);
+  for (int episode = 0; episode < 2; ++episode) {
+    KalmanFilter constant;
+    constant.reset(z, 0.03, 0.03, 0);
+    for (int k = 1; k < 10; ++k) {
+      constant.predict(constant.mean(), a, b);
+      constant.update(z);
+      ASSERT_TRUE(constant.on_shared_sequence()) << episode << " " << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace bis::host

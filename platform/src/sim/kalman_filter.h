@@ -43,6 +43,9 @@ class KalmanFilter {
   /// Whether the filter may replay shared sequences (default true); false
   /// always computes. Takes effect at the next reset().
   void set_shared_sequences(bool on) { share_ = on; }
+  /// Whether the filter currently follows (replays or extends) a shared
+  /// sequence.
+  bool on_shared_sequence() const { return track_ != nullptr; }
 
   struct Track;
 
