@@ -15,3 +15,6 @@ bis_add_gtest(controllers_no_allocation_test SOURCES no_allocation_test.cc
               LABELS controllers)
 bis_add_gtest(controllers_wrapper_test SOURCES wrapper_boundary_test.cc
               LABELS controllers)
+# bfm's reproduction of BIS v1.0's barrier QP (bis_double_reference).
+bis_add_gtest(controllers_bis_quirks_test SOURCES bis_double_reference_test.cc
+              LABELS controllers)

@@ -88,6 +88,35 @@ inline void check_theorem1(Rng& rng, ControlInputStorage& s,
     EXPECT_NEAR(r.slack, -gamma * r.phi, 1e-12 * (1 + std::abs(r.slack)));
     expect_alpha(d.alpha, bfm_alpha(d), d, where + " bfm");
   }
+  for (int energy = 0; energy < 2; ++energy) {
+    // BIS's doubled reference projects 2 u0, not u0, so Theorem 1 does not
+    // describe it: even with the constraint slack u = 2 u0, which keeps the
+    // safety component 2 mu (not mu) and moves the efficiency component by
+    // |u0^e| (beta != 0). Its own closed form, checked here instead:
+    // alpha = 2 mu where 2 mu <= gamma, else gamma; beta = |u0^e|. The
+    // diagnostics are those of the enforced constraint, so decompose() with
+    // the reported phi, L_f, L_g and slack must reproduce exactly that.
+    const ControlResult r = run_controller(controller_table<controllers::Bfm>(),
+                                           {{"energy", double(energy)},
+                                            {"d_min", d_min},
+                                            {"t", t},
+                                            {"k", k},
+                                            {"gamma", gamma},
+                                            {"bis_double_reference", 1}},
+                                           s);
+    EXPECT_EQ(r.status, BIS_STATUS_OK) << r.message;
+    EXPECT_NEAR(r.slack, -gamma * r.phi, 1e-12 * (1 + std::abs(r.slack)));
+    const Decomposition d =
+        decompose(r.u, u0, r.lg_phi, r.phi, r.lf_phi, r.slack);
+    const bool doubled_violates = 2 * d.mu > d.gamma;
+    expect_alpha(d.alpha, doubled_violates ? d.gamma : 2 * d.mu, d,
+                 where + " bfm bis_double_reference");
+    const Eigen::VectorXd u0_e =
+        u0 - (r.lg_phi.dot(u0) / r.lg_phi.squaredNorm()) * r.lg_phi;
+    EXPECT_NEAR(d.beta, u0_e.norm(), 1e-9 * (1 + u0.norm()))
+        << where << " bfm bis_double_reference";
+    EXPECT_EQ(r.intervened, (r.u.array() != u0.array()).any() ? 1 : 0);
+  }
   for (int gate = 0; gate < 2; ++gate) {
     auto [r, d] = run(
         controller_table<controllers::Sss>(),

@@ -33,56 +33,69 @@ Vec3 to_vec(const bis::v1::Vec3& v, bool planar) {
 // with the acceleration the human commanded, as each BIS agent does).
 class ReplayedHuman {
  public:
+  /// One recorded row: the state at a frame and the command the human
+  /// applied from it (to the next row).
+  struct Row {
+    Vec3 position, velocity, command;
+  };
+
   ReplayedHuman(const bis::v1::Agent& agent, bool planar, double dt)
-      : agent_(agent), planar_(planar), dt_(dt) {
+      : agent_(agent), planar_(planar) {
     MatN f = MatN::Zero(6, 6);
     f.block(0, 3, 3, 3).setIdentity();
     MatN g = MatN::Zero(6, 3);
     g.block(3, 0, 3, 3).setIdentity();
     discretize(f, g, dt, &a_, &b_);
   }
-  void set_frame(int t) {
-    const auto& s = agent_.recorded(t);
-    position_ = to_vec(s.position(), planar_);
-    velocity_ = to_vec(s.velocity(), planar_);
-    command_next_ = to_vec(s.acceleration(), planar_);
+  /// Row r of the recording; r = -1 is the agent's initial state, the state
+  /// the first recorded move starts from.
+  Row row(int r) const {
+    const bis::v1::PointState& s =
+        r < 0 ? agent_.initial() : agent_.recorded(r);
+    return {to_vec(s.position(), planar_), to_vec(s.velocity(), planar_),
+            to_vec(s.acceleration(), planar_)};
   }
-  void measure(RandomStream& rng, double sigma_m, double sigma_u) {
+  /// Measures row r with noise and updates the estimate; the first call
+  /// initialises the filter, later ones predict from the last estimate with
+  /// the command recorded with the previously measured row.
+  void measure(int r, RandomStream& rng, double sigma_m, double sigma_u) {
+    const Row now = row(r);
     VecN z(6);
     for (int i = 0; i < 3; ++i) {
-      z[i] = position_[i] + rng.normal(sigma_m);
-      z[3 + i] = velocity_[i] + rng.normal(sigma_m);
+      z[i] = now.position[i] + rng.normal(sigma_m);
+      z[3 + i] = now.velocity[i] + rng.normal(sigma_m);
     }
     if (planar_) z[2] = z[5] = 0.0;
     if (!ready_) {
       filter_.reset(z, sigma_m, sigma_u, 0);
       ready_ = true;
+      predicted_with_ = Vec3::Zero();
     } else {
       // Fixed sizes: the human's model is always (p, v) in 3-D.
       const Eigen::Map<const Eigen::Matrix<double, 6, 6>> a(a_.data());
       const Eigen::Map<const Eigen::Matrix<double, 6, 3>> b(b_.data());
       const Eigen::Map<const Eigen::Matrix<double, 6, 1>> x(
           filter_.mean().data());
+      predicted_with_ = command_;
       const Eigen::Matrix<double, 6, 1> predicted = a * x + b * command_;
       filter_.predict(predicted, a_, b_);
       filter_.update(z);
     }
-    command_ = command_next_;
+    command_ = now.command;
   }
-  const Vec3& position() const { return position_; }
-  const Vec3& velocity() const { return velocity_; }
   Vec3 estimated_position() const { return filter_.mean().head<3>(); }
   Vec3 estimated_velocity() const { return filter_.mean().segment<3>(3); }
+  /// The command the last prediction used (zero before the first one): the
+  /// human's most recent acceleration as the estimator knows it.
+  const Vec3& known_acceleration() const { return predicted_with_; }
 
  private:
   const bis::v1::Agent& agent_;
   bool planar_;
-  double dt_;
   MatN a_, b_;
   KalmanFilter filter_;
   bool ready_ = false;
-  Vec3 position_ = Vec3::Zero(), velocity_ = Vec3::Zero();
-  Vec3 command_ = Vec3::Zero(), command_next_ = Vec3::Zero();
+  Vec3 command_ = Vec3::Zero(), predicted_with_ = Vec3::Zero();
 };
 
 // Everything the controller call needs, kept alive for the call.
@@ -162,7 +175,10 @@ struct EpisodeStepper::State {
   ControlCall call, human_call;
   bool have_scored_pair = false;
   double scored_d = 0, scored_rate = 0;
-  Vec3 human_prev_position = Vec3::Zero();
+  // The interactive human's true velocity and applied command of the last
+  // frame (for the finite difference and the estimator's known command).
+  Vec3 human_prev_velocity = Vec3::Zero();
+  Vec3 human_last_command = Vec3::Zero();
   Vec3 ee_p, ee_v, hp, hv;
   int t = 0;
 };
@@ -177,6 +193,11 @@ const bis::v1::Agent& require_agent(const bis::v1::Scenario& s,
   return *a;
 }
 
+// BIS_LOOKAHEAD is defined by the recording it looks ahead in.
+constexpr const char* kLookaheadInteractive =
+    "options.frame_timing: BIS_LOOKAHEAD needs the passive human (a recording "
+    "to look one frame ahead in); human_mode INTERACTIVE has none";
+
 // Checks the scenario before any plugin instance is made.
 const EpisodeRequest& validated(const EpisodeRequest& req) {
   const bis::v1::Scenario& sc = *req.scenario;
@@ -187,6 +208,8 @@ const EpisodeRequest& validated(const EpisodeRequest& req) {
     throw std::invalid_argument(
         "the human's recording is shorter than the "
         "frame count");
+  if (req.options.interactive && req.options.bis_lookahead)
+    throw std::invalid_argument(kLookaheadInteractive);
   return req;
 }
 
@@ -252,9 +275,9 @@ EpisodeStepper::State::State(const EpisodeRequest& r, Episode* e)
 void EpisodeStepper::State::step() {
   // 1. The human: its goal, then its state of this frame.
   if (replay) {
-    replay->set_frame(t);
-    hp = replay->position();
-    hv = replay->velocity();
+    const ReplayedHuman::Row now = replay->row(t);
+    hp = now.position;
+    hv = now.velocity;
   } else {
     human->end_effector(human->state(), &hp, &hv);
     if (human->goals().advance(hp, hv, opt.goal_distance, opt.goal_speed))
@@ -267,25 +290,62 @@ void EpisodeStepper::State::step() {
   if (robot.goals().advance(ee_p, ee_v, opt.goal_distance, opt.goal_speed))
     metrics.robot_goal_reached();
   robot.measure(rng, sigma_m, sigma_u);
-  Vec3 hp_view, hv_view;
+
+  // What the controller is told about the human: position, velocity and
+  // acceleration (the pair's obstacle_point_acceleration, which enters L_f
+  // through the partials of d_dot with respect to the human's velocity).
+  Vec3 hp_view, hv_view, ha_view;
   if (replay) {
-    replay->measure(rng, sigma_m, sigma_u);
-    hp_view = replay->estimated_position();
-    hv_view = replay->estimated_velocity();
+    // The row the robot's side observes in this frame: this frame's
+    // (causal), or BIS's previous one (row -1 is the initial state, from
+    // which BIS's human makes its first recorded move).
+    const int seen = opt.bis_lookahead ? t - 1 : t;
+    replay->measure(seen, rng, sigma_m, sigma_u);
+    const ReplayedHuman::Row observed = replay->row(seen);
+    if (opt.ground_truth) {
+      // BIS: the true position and the recorded velocity.
+      hp_view = observed.position;
+      hv_view = observed.velocity;
+    } else {
+      hp_view = replay->estimated_position();
+      hv_view = replay->estimated_velocity();
+    }
+    if (opt.bis_lookahead) {
+      // BIS's look-ahead: the step from the observed row to this frame's.
+      ha_view = (hv - observed.velocity) / dt;
+    } else if (opt.ground_truth) {
+      // The finite difference of the true velocity, (v_t - v_{t-1}) / dt.
+      ha_view =
+          t == 0 ? Vec3::Zero() : Vec3((hv - replay->row(t - 1).velocity) / dt);
+    } else {
+      // The estimator predicts with the human's commanded acceleration (as
+      // every BIS agent's filter does), so the platform's model treats that
+      // command as known to the robot. The controller gets exactly that
+      // knowledge and no more: the command the filter's last prediction
+      // used, i.e. the human's acceleration of the last frame, the same
+      // information an interactive human's estimator has. (A real robot
+      // would not see the command; converted BIS scenarios record 0.)
+      ha_view = replay->known_acceleration();
+    }
   } else {
     human->measure(rng, sigma_m, sigma_u);
-    human->end_effector(human->estimate(), &hp_view, &hv_view);
+    if (opt.ground_truth) {
+      hp_view = hp;
+      hv_view = hv;
+      ha_view = t == 0 ? Vec3::Zero() : Vec3((hv - human_prev_velocity) / dt);
+    } else {
+      human->end_effector(human->estimate(), &hp_view, &hv_view);
+      // The command the human applied last frame, which the robot's
+      // estimator of the human predicted with (see the passive case); this
+      // frame's command is not decided yet when the robot acts.
+      ha_view = human_last_command;
+    }
+    human_prev_velocity = hv;
   }
-  if (opt.ground_truth) {
-    // BIS: true positions, finite-difference velocities of the true state.
-    hp_view = hp;
-    hv_view = t == 0 ? hv : Vec3((hp - human_prev_position) / dt);
-  }
-  human_prev_position = hp;
 
   robot.measure_pair(robot.state(), hp, hv, Vec3::Zero(), &true_pair);
   const VecN& x_view = opt.ground_truth ? robot.state() : robot.estimate();
-  robot.measure_pair(x_view, hp_view, hv_view, Vec3::Zero(), &view_pair);
+  robot.measure_pair(x_view, hp_view, hv_view, ha_view, &view_pair);
 
   // Reference control from the robot's observation of itself.
   call.u0.resize(nu);
@@ -361,7 +421,12 @@ void EpisodeStepper::State::step() {
 
   // 3. Apply the controls (plus control noise) for one frame.
   robot.apply(u_applied, rng, sigma_u);
-  if (human) human->apply(human_u, rng, sigma_u);
+  if (human) {
+    human->apply(human_u, rng, sigma_u);
+    human_last_command = Vec3::Zero();
+    for (int i = 0; i < human->control_dim() && i < 3; ++i)
+      human_last_command[i] = human_u[i];
+  }
   scored_d = true_pair.pair.distance;
   scored_rate = true_pair.pair.distance_rate;
   have_scored_pair = true;
@@ -403,7 +468,10 @@ EpisodeOptions episode_options(const bis::v1::Options& options) {
   out.ground_truth = options.estimation() == bis::v1::Options::GROUND_TRUTH;
   out.paper_safety = options.safety_score() == bis::v1::Options::PAPER;
   out.interactive = options.human_mode() == bis::v1::Options::INTERACTIVE;
+  out.bis_lookahead = options.frame_timing() == bis::v1::Options::BIS_LOOKAHEAD;
   out.trace = options.trace();
+  if (out.interactive && out.bis_lookahead)
+    throw std::invalid_argument(kLookaheadInteractive);
   return out;
 }
 

@@ -15,8 +15,27 @@ namespace bis::host {
 
 /// Options of the world loop beyond the scenario itself.
 struct EpisodeOptions {
-  /// Kalman estimates (paper) or the true state (BIS) feed the controllers.
+  /// What the controllers are told (Options.estimation):
+  /// - false (KALMAN, the paper): the robot's and the human's Kalman
+  ///   estimates; as the human's acceleration, the command the human's
+  ///   estimator last predicted with (the recorded command of the previous
+  ///   frame, or an interactive human's applied command of the previous
+  ///   frame); u0 from the robot's estimate.
+  /// - true (GROUND_TRUTH, BIS v1.0): the robot's true state; the human's
+  ///   true position and recorded (or, interactive, true) velocity; as its
+  ///   acceleration the finite difference of its true velocity,
+  ///   (v_t - v_{t-1}) / dt, zero at the first frame; u0 from a noisy
+  ///   measurement of the robot.
   bool ground_truth = false;
+  /// Options.frame_timing BIS_LOOKAHEAD (passive human only): in frame t the
+  /// robot's side observes the human's recorded row t-1 (row -1: the
+  /// human's initial state), measured by the Kalman filter or taken as the
+  /// truth per `ground_truth`, and the human's acceleration is the step to
+  /// this frame's row, (v_t - v_{t-1}) / dt: BIS's one-frame look-ahead.
+  /// The metrics are unchanged: frame t is scored on the true pair of frame
+  /// t-1 (robot before its last move, human row t-1) in either timing.
+  /// false (CAUSAL): the robot observes row t.
+  bool bis_lookahead = false;
   /// BIS's safety score (approaching frames only) or the paper's formula.
   bool paper_safety = false;
   /// The human replays its recording (passive) or acts (interactive).
@@ -84,7 +103,9 @@ class EpisodeStepper {
 /// reason; this function does not throw for plugin faults.
 bis::v1::Episode run_episode(const EpisodeRequest& request);
 
-/// Episode options from an experiment's options.
+/// Episode options from an experiment's options. Throws
+/// std::invalid_argument for a combination that has no meaning
+/// (frame_timing BIS_LOOKAHEAD with human_mode INTERACTIVE).
 EpisodeOptions episode_options(const bis::v1::Options& options);
 
 }  // namespace bis::host

@@ -3,6 +3,15 @@
 // closest to u0. The energy E is, as BIS implements it, the zeroing barrier
 // h = d_min - d - t d_dot (default), or the safety index
 // phi = d_min^2 - d^2 - k d_dot as in the paper (whose lambda is -gamma).
+//
+// bis_double_reference reproduces BIS v1.0's barrier QP, which minimises
+// (1/2) u^T u - 2 u0^T u: it projects 2 u0, not u0, so with the constraint
+// slack u = 2 u0 (the host then clips to the control box as always); where
+// the QP is infeasible BIS keeps u = u0, so the option also selects the
+// `reference` fallback. The diagnostics stay those of the constraint, and u
+// is reported against u0: u = 2 u0 counts as an intervention, and the
+// unified decomposition shows it as alpha = 2 mu with beta = |u0^e| != 0,
+// outside Theorem 1's beta = 0 form (which describes the projection of u0).
 #ifndef BIS_CONTROLLERS_BFM_BFM_HPP_
 #define BIS_CONTROLLERS_BFM_BFM_HPP_
 
@@ -32,6 +41,9 @@ class Bfm {
           "Decay rate: E_dot <= -gamma E (the paper's lambda = -gamma)."),
       kBoundedParam,
       kFallbackParam,
+      bool_param("bis_double_reference", false,
+                 "BIS v1.0 QP quirk: project 2 u0 (u = 2 u0 when slack); "
+                 "infeasible gives u0 (overrides fallback)."),
   };
 
   explicit Bfm(const Params& params) {
@@ -44,6 +56,10 @@ class Bfm {
     s_.gamma = params.real("gamma");
     s_.gate = false;
     read_projection_params(params, s_);
+    if (params.flag("bis_double_reference")) {
+      s_.reference_scale = 2.0;
+      s_.fallback = Fallback::kReference;
+    }
   }
 
   void compute_control(const ControlInput& in, ControlOutput& out) {

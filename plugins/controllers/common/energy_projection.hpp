@@ -7,6 +7,9 @@
 //   ssa: safety index, xi = -eta,         gated by E >= 0
 //   bfm: either energy, xi = -gamma E,    never gated
 //   sss: safety index, xi = -gamma E,     gated by E >= 0 (or not: BIS)
+// The point projected is u0 itself (the paper); `reference_scale` s != 1
+// projects s u0 instead, which reproduces BIS v1.0's barrier QP: it
+// minimises (1/2) u^T u - 2 u0^T u, i.e. |u - 2 u0|^2 (s = 2).
 #ifndef BIS_CONTROLLERS_COMMON_ENERGY_PROJECTION_HPP_
 #define BIS_CONTROLLERS_COMMON_ENERGY_PROJECTION_HPP_
 
@@ -51,6 +54,12 @@ struct ProjectionSettings {
   double slack_offset = 0.0;  ///< xi += slack_offset (BIS's SSA bound)
   bool bounded = false;       ///< include the box u_min <= u <= u_max
   Fallback fallback = Fallback::kClippedProjection;
+  /// The point projected is reference_scale * u0 (1: the paper's
+  /// projection of u0; 2: BIS v1.0's barrier QP). kReference still returns
+  /// u0 itself, and the diagnostics keep describing u against u0: with
+  /// s != 1 even an inactive constraint gives u = s u0 != u0, reported as
+  /// intervened, and the decomposition's beta is (s - 1) |u0^e|, not 0.
+  double reference_scale = 1.0;
 };
 
 namespace detail {
@@ -107,18 +116,27 @@ inline void compute_projection_control(const ProjectionSettings& settings,
   out.raw->phi = critical_value;
   out.raw->slack = critical_xi;
   out.raw->active_constraints = static_cast<uint32_t>(enforced);
-  if (enforced == 0 && !settings.bounded) return;  // u = u0, solver not run
+  // The point to project: u0 (the paper) or BIS's scaled reference. Exactly
+  // u0 when the scale is 1, so the default path is unchanged bit for bit.
+  const VecN target = settings.reference_scale == 1.0
+                          ? VecN(in.u0)
+                          : VecN(settings.reference_scale * in.u0);
+  if (enforced == 0 && !settings.bounded) {  // solver not run
+    out.u = target;
+    out.raw->intervened = (out.u.array() != in.u0.array()).any() ? 1 : 0;
+    return;
+  }
 
   const auto rows = a.topRows(enforced);
   const auto rhs = b.head(enforced);
   QpSolution sol;
   if (!settings.bounded && enforced == 1) {
     const VecN normal = rows.row(0).transpose();  // contiguous: no copy in Ref
-    sol = project_halfspace(in.u0, normal, rhs[0]);
+    sol = project_halfspace(target, normal, rhs[0]);
   } else if (settings.bounded) {
-    sol = solve_projection_qp(in.u0, rows, rhs, in.u_min, in.u_max);
+    sol = solve_projection_qp(target, rows, rhs, in.u_min, in.u_max);
   } else {
-    sol = solve_projection_qp(in.u0, rows, rhs);
+    sol = solve_projection_qp(target, rows, rhs);
   }
   if (sol.status == QpStatus::kOptimal) {
     out.raw->solver_status = BIS_SOLVER_OPTIMAL;
@@ -129,10 +147,10 @@ inline void compute_projection_control(const ProjectionSettings& settings,
       out.u = in.u0;
     } else {
       // Relax the box first, then keep only the critical pair.
-      QpSolution relaxed = solve_projection_qp(in.u0, rows, rhs);
+      QpSolution relaxed = solve_projection_qp(target, rows, rhs);
       if (relaxed.status != QpStatus::kOptimal && critical_row >= 0) {
         const VecN normal = rows.row(critical_row).transpose();
-        relaxed = project_halfspace(in.u0, normal, rhs[critical_row]);
+        relaxed = project_halfspace(target, normal, rhs[critical_row]);
       }
       VecN u = relaxed.status == QpStatus::kOptimal ? relaxed.u : VecN(in.u0);
       out.u = settings.bounded ? detail::clip(u, in) : u;

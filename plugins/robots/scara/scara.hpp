@@ -22,6 +22,17 @@
 // point_jacobian: the point's parameter s on its link is its projection onto
 // the link (clamped to [0, 1]); on link 1 it is kept at least
 // min_base_offset from the base, as BIS does.
+//
+// bis_velocity_quirk reproduces BIS v1.0's SCARA velocity: its y component
+// omits link 2's theta1_dot term, v_y = w1 cos(a1) theta1_dot + w2 cos(a2)
+// theta2_dot instead of w1 cos(a1) theta1_dot + w2 cos(a2) (theta1_dot +
+// theta2_dot) (w1, w2: the point's distances along links 1 and 2, a1 =
+// theta1, a2 = theta1 + theta2), for every point on link 2 and the end
+// effector; x is exact. BIS uses that velocity everywhere: for d_dot and its
+// Jacobian (consistent with the wrong velocity), the end-effector speed
+// limit, the goal rule and the safety score, and so does this model with the
+// option on. The reported velocity is then not the time derivative of the
+// point's position; off by default.
 #ifndef BIS_ROBOTS_SCARA_SCARA_HPP_
 #define BIS_ROBOTS_SCARA_SCARA_HPP_
 
@@ -79,6 +90,9 @@ class Scara {
                  "Gain k on J^T dp near the goal (1/(m s^2))."),
       real_param("reference_kv", 1.0, 0.0, 1e3,
                  "Damping gain of u0 on the joint rates (1/s)."),
+      bool_param("bis_velocity_quirk", false,
+                 "BIS v1.0's y velocity, without link 2's theta1_dot term "
+                 "(d_dot, speed limit, goals)."),
   };
 
   static constexpr int kStateDim = 4;
@@ -102,7 +116,8 @@ class Scara {
         switch_distance_(params.real("reference_switch_distance")),
         far_gain_(params.real("reference_far_gain")),
         near_gain_(params.real("reference_near_gain")),
-        kv_(params.real("reference_kv")) {
+        kv_(params.real("reference_kv")),
+        bis_velocity_quirk_(params.flag("bis_velocity_quirk")) {
     check_declared_ranges(kParams, params);
     initial_state_ << params.real("initial_theta1"),
         params.real("initial_theta2"), params.real("initial_theta1_rate"),
@@ -178,6 +193,15 @@ class Scara {
       jacobian(3, 2 + i) = -c.height_tail[i];
       jacobian(4, 2 + i) = c.reach_tail[i];
     }
+    if (bis_velocity_quirk_) {
+      // v_y loses -w2 cos(a2) theta1_dot = -reach_tail[1] theta1_dot; its
+      // partials: d/dtheta_i (i = 1, 2) = height_tail[1] theta1_dot,
+      // d/dtheta1_dot = -reach_tail[1].
+      velocity.y() -= c.reach_tail[1] * x[2];
+      jacobian(4, 0) += c.height_tail[1] * x[2];
+      jacobian(4, 1) += c.height_tail[1] * x[2];
+      jacobian(4, 2) -= c.reach_tail[1];
+    }
   }
 
   void end_effector(const State& x, Vec3& position, Vec3& velocity) const {
@@ -210,7 +234,8 @@ class Scara {
   }
   Vec3 end_effector_velocity(const State& x) const {
     const PitchChainPoint<2> c = chain(x, 1, 1.0);
-    return Vec3(-c.height_rate, c.reach_rate, 0.0);
+    const double quirk = bis_velocity_quirk_ ? c.reach_tail[1] * x[2] : 0.0;
+    return Vec3(-c.height_rate, c.reach_rate - quirk, 0.0);
   }
 
   Vec3 base_;
@@ -226,6 +251,7 @@ class Scara {
   double far_gain_;
   double near_gain_;
   double kv_;
+  bool bis_velocity_quirk_;
   PitchChainTrig<2> trig_;  // a cache: the values do not depend on it
 };
 
