@@ -13,8 +13,11 @@ DECLARE_string(format);
 DECLARE_string(out);
 DECLARE_bool(force);
 DEFINE_string(table, "episodes",
-              "Rows: episodes (one per episode) or aggregates (one "
-              "per configuration)");
+              "Rows: episodes (one per episode), aggregates (one per "
+              "configuration: means), intervals (one per configuration: means "
+              "over scenarios with 95% bootstrap intervals) or methods (one "
+              "per model and method: hybrid score with its interval, P(null), "
+              "P(best), held-out score, probability of improvement)");
 
 namespace bis::tools {
 
@@ -33,10 +36,11 @@ int run_export(const std::vector<std::string>& args) {
                  format.c_str());
     return kExitUsage;
   }
-  if (FLAGS_table != "episodes" && FLAGS_table != "aggregates") {
+  if (FLAGS_table != "episodes" && FLAGS_table != "aggregates" &&
+      FLAGS_table != "intervals" && FLAGS_table != "methods") {
     std::fprintf(stderr,
-                 "bis export: --table: expected episodes or aggregates, got "
-                 "'%s'\n",
+                 "bis export: --table: expected episodes, aggregates, "
+                 "intervals or methods, got '%s'\n",
                  FLAGS_table.c_str());
     return kExitUsage;
   }
@@ -45,8 +49,15 @@ int run_export(const std::vector<std::string>& args) {
     host::read_proto(args[0], &result);
     host::Table table;
     try {
-      table = FLAGS_table == "episodes" ? host::episode_table(result)
-                                        : host::aggregate_table(result);
+      if (FLAGS_table == "episodes") {
+        table = host::episode_table(result);
+      } else if (FLAGS_table == "aggregates") {
+        table = host::aggregate_table(result);
+      } else if (FLAGS_table == "intervals") {
+        table = host::interval_table(result);
+      } else {
+        table = host::method_table(result);
+      }
     } catch (const host::ExportError& e) {
       throw host::FileError(args[0] + ": " + e.what());
     }

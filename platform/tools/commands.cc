@@ -51,8 +51,11 @@ const std::vector<Command>& commands() {
       {"diff", "compare two result files, ignoring provenance and timing",
        "bis diff A B [--rtol=R] [--atol=A] [--metrics=name,...]",
        "tools/cmd_diff.cc", "", &run_diff},
-      {"export", "write a result file's episodes or aggregates as CSV or JSON",
-       "bis export RESULT [--format=csv|json] [--table=episodes|aggregates] "
+      {"export",
+       "write a result file's tables (episodes, means, intervals, "
+       "method statistics) as CSV or JSON",
+       "bis export RESULT [--format=csv|json] "
+       "[--table=episodes|aggregates|intervals|methods] "
        "[--out=FILE] [--force]",
        "tools/cmd_export.cc", "format,out,force", &run_export},
   };

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <stdexcept>
 #include <tuple>
 #include <utility>
@@ -309,7 +310,10 @@ ModelUncertainty analyze_uncertainty(const ModelSamples& samples,
 
   // Method scores: interval over the non-null resamples, P(null), P(best),
   // and the pairwise probabilities of improvement.
-  std::vector<double> best_share(M, 0.0);
+  // P(best) from integer counts of the resamples in which a method is among
+  // k tied best, summed as count / k once at the end: no error accumulates
+  // over thousands of resamples (0.5 + 0.25 gives 0.75, not 0.7500000001).
+  std::vector<std::vector<int>> tied_best(M, std::vector<int>(M + 1, 0));
   std::vector<std::vector<double>> wins(M, std::vector<double>(M, 0.0));
   int no_method = 0;
   for (int r = 0; r < R; ++r) {
@@ -322,7 +326,7 @@ ModelUncertainty analyze_uncertainty(const ModelSamples& samples,
       int tied = 0;
       for (int m = 0; m < M; ++m) tied += score[m] == best;
       for (int m = 0; m < M; ++m)
-        if (score[m] == best) best_share[m] += 1.0 / tied;
+        if (score[m] == best) ++tied_best[m][tied];
     }
     for (int a = 0; a < M; ++a)
       for (int b = 0; b < M; ++b)
@@ -342,7 +346,10 @@ ModelUncertainty analyze_uncertainty(const ModelSamples& samples,
     mu.p_null = static_cast<double>(R - static_cast<int>(scratch.size())) / R;
     if (!scratch.empty())
       mu.score_interval = percentile_interval(scratch, options.level);
-    mu.p_best = best_share[m] / R;
+    double share = 0;
+    for (int k = 1; k <= M; ++k)
+      share += static_cast<double>(tied_best[m][k]) / k;
+    mu.p_best = share / R;
     for (int b = 0; b < M; ++b) out.p_improvement[m][b] = wins[m][b] / R;
   }
 

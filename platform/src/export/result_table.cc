@@ -142,4 +142,108 @@ Table aggregate_table(const ResultFile& result) {
   return table;
 }
 
+namespace {
+
+Cell optional_cell(const std::optional<double>& v) {
+  return v ? Cell(*v) : Cell();
+}
+
+}  // namespace
+
+Table interval_table(const ResultFile& result,
+                     const UncertaintyOptions& options) {
+  const ConfigColumns config(result);
+  Table table;
+  config.add_columns(&table.columns);
+  table.columns.push_back("complete");
+  for (const char* m : {"efficiency", "collisions", "safety"})
+    for (const char* suffix : {"", "_lo", "_hi"})
+      table.columns.push_back(std::string(m) + suffix);
+  for (const auto& samples : model_samples(result)) {
+    const ModelUncertainty u = analyze_uncertainty(samples, options);
+    for (const auto& c : u.configurations) {
+      std::vector<Cell> row;
+      config.add_cells(
+          configuration_at(result, static_cast<uint32_t>(c.configuration),
+                           "configuration"),
+          &row);
+      row.push_back(static_cast<uint64_t>(c.complete ? 1 : 0));
+      for (const auto& [mean, iv] :
+           {std::pair{c.efficiency, c.efficiency_interval},
+            std::pair{c.collisions, c.collisions_interval},
+            std::pair{c.safety, c.safety_interval}}) {
+        row.push_back(mean);
+        row.push_back(iv.lo);
+        row.push_back(iv.hi);
+      }
+      table.rows.push_back(std::move(row));
+    }
+  }
+  return table;
+}
+
+Table method_table(const ResultFile& result,
+                   const UncertaintyOptions& options) {
+  const std::vector<ModelSamples> models = model_samples(result);
+  std::vector<std::string> names;
+  for (const auto& m : models)
+    for (const auto& name : m.methods)
+      if (std::find(names.begin(), names.end(), name) == names.end())
+        names.push_back(name);
+  Table table;
+  table.columns = {"robot",
+                   "method",
+                   "score",
+                   "configuration",
+                   "score_lo",
+                   "score_hi",
+                   "p_null",
+                   "p_best",
+                   "held_out",
+                   "held_out_lo",
+                   "held_out_hi",
+                   "held_out_p_null",
+                   "held_out_collisions"};
+  for (const auto& name : names)
+    table.columns.push_back("p_improvement:" + name);
+  for (const auto& samples : models) {
+    const ModelUncertainty u = analyze_uncertainty(samples, options);
+    for (size_t a = 0; a < u.methods.size(); ++a) {
+      const MethodUncertainty& m = u.methods[a];
+      std::vector<Cell> row{samples.robot, m.method, optional_cell(m.score)};
+      if (m.score_configuration >= 0) {
+        row.push_back(
+            configuration_at(result,
+                             static_cast<uint32_t>(
+                                 samples.configuration[m.score_configuration]),
+                             "configuration")
+                .id());
+      } else {
+        row.emplace_back();
+      }
+      row.push_back(m.score_interval ? Cell(m.score_interval->lo) : Cell());
+      row.push_back(m.score_interval ? Cell(m.score_interval->hi) : Cell());
+      row.push_back(m.p_null);
+      row.push_back(m.p_best);
+      row.push_back(optional_cell(m.held_out_efficiency));
+      row.push_back(m.held_out_interval ? Cell(m.held_out_interval->lo)
+                                        : Cell());
+      row.push_back(m.held_out_interval ? Cell(m.held_out_interval->hi)
+                                        : Cell());
+      row.push_back(m.held_out_p_null);
+      row.push_back(optional_cell(m.held_out_collisions));
+      for (const auto& name : names) {
+        const auto it = std::find_if(
+            u.methods.begin(), u.methods.end(),
+            [&](const MethodUncertainty& x) { return x.method == name; });
+        row.push_back(it == u.methods.end()
+                          ? Cell()
+                          : Cell(u.p_improvement[a][it - u.methods.begin()]));
+      }
+      table.rows.push_back(std::move(row));
+    }
+  }
+  return table;
+}
+
 }  // namespace bis::host

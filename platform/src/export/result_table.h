@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "analysis/uncertainty.h"
 #include "bis/result.pb.h"
 #include "export/table.h"
 
@@ -35,6 +36,22 @@ Table episode_table(const bis::v1::ResultFile& result);
 /// behind the means), failed, then every Metrics field by its name, holding
 /// the mean.
 Table aggregate_table(const bis::v1::ResultFile& result);
+
+/// One row per configuration with data (analysis/uncertainty.h), by robot
+/// model: the configuration and parameter columns as in episode_table, then
+/// complete (1 when every episode is OK), and for efficiency, collisions
+/// and safety the mean over scenarios with its bootstrap interval
+/// (<metric>, <metric>_lo, <metric>_hi).
+Table interval_table(const bis::v1::ResultFile& result,
+                     const UncertaintyOptions& options = {});
+
+/// One row per (robot model, method): robot, method, the hybrid score
+/// (score: absent when null; configuration behind it), score_lo, score_hi,
+/// p_null, p_best, held_out, held_out_lo, held_out_hi, held_out_p_null,
+/// held_out_collisions, then p_improvement:<method> for every method name
+/// of the file (absent where that method did not run on the model).
+Table method_table(const bis::v1::ResultFile& result,
+                   const UncertaintyOptions& options = {});
 
 }  // namespace bis::host
 
