@@ -161,10 +161,11 @@ void SimAgent::rk4(VecN* x, const VecN& u, bool have_f_g) {
 }
 
 void SimAgent::measure(RandomStream& rng, double measurement_sigma,
-                       double control_sigma) {
+                       double control_sigma, bool estimate) {
   measurement_ = x_;
   for (int i = 0; i < nx_; ++i)
     measurement_[i] += rng.normal(measurement_sigma);
+  if (!estimate) return;
   if (!filter_ready_) {
     filter_.reset(measurement_, measurement_sigma, control_sigma, angular_);
     filter_ready_ = true;

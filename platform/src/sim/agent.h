@@ -53,10 +53,12 @@ class SimAgent {
 
   /// Sets the true state (and leaves the estimator to the first measurement).
   void set_state(const VecN& x) { x_ = x; }
-  /// Measures the true state with noise and updates the estimate; the first
-  /// call initialises the filter (x_est0 = first measurement).
+  /// Measures the true state with noise and, when `estimate`, updates the
+  /// estimate; the first such call initialises the filter (x_est0 = first
+  /// measurement). Without `estimate` (nobody reads it: controllers on the
+  /// true state) only the measurement is drawn.
   void measure(RandomStream& rng, double measurement_sigma,
-               double control_sigma);
+               double control_sigma, bool estimate = true);
   /// Applies u plus control noise for one frame (RK4 with u held), then
   /// clips to the state limits and projects onto the admissible set.
   void apply(const VecN& u, RandomStream& rng, double control_sigma);

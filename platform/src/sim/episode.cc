@@ -289,7 +289,10 @@ void EpisodeStepper::State::step() {
   robot.end_effector(robot.state(), &ee_p, &ee_v);
   if (robot.goals().advance(ee_p, ee_v, opt.goal_distance, opt.goal_speed))
     metrics.robot_goal_reached();
-  robot.measure(rng, sigma_m, sigma_u);
+  // With the true state feeding the controllers (GROUND_TRUTH) no estimate
+  // is read, so no filter runs: the robot's noisy measurement is still drawn
+  // (u0 is computed from it), the human's is not needed.
+  robot.measure(rng, sigma_m, sigma_u, !opt.ground_truth);
 
   // What the controller is told about the human: position, velocity and
   // acceleration (the pair's obstacle_point_acceleration, which enters L_f
@@ -300,7 +303,7 @@ void EpisodeStepper::State::step() {
     // (causal), or BIS's previous one (row -1 is the initial state, from
     // which BIS's human makes its first recorded move).
     const int seen = opt.bis_lookahead ? t - 1 : t;
-    replay->measure(seen, rng, sigma_m, sigma_u);
+    if (!opt.ground_truth) replay->measure(seen, rng, sigma_m, sigma_u);
     const ReplayedHuman::Row observed = replay->row(seen);
     if (opt.ground_truth) {
       // BIS: the true position and the recorded velocity.
@@ -328,7 +331,7 @@ void EpisodeStepper::State::step() {
       ha_view = replay->known_acceleration();
     }
   } else {
-    human->measure(rng, sigma_m, sigma_u);
+    if (!opt.ground_truth) human->measure(rng, sigma_m, sigma_u);
     if (opt.ground_truth) {
       hp_view = hp;
       hv_view = hv;
