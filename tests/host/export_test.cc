@@ -2,6 +2,8 @@
 // `bis export` writing to stdout or atomically to --out.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <array>
 #include <charconv>
 #include <cstdio>
@@ -305,6 +307,49 @@ TEST(ExportCli, StdoutOutAndForce) {
   EXPECT_EQ(out.exit_code, 2);
   EXPECT_NE(out.output.find("missing.binpb: no such file"), std::string::npos);
   fs::remove_all(dir);
+}
+
+// The uncertainty tables carry what analyze_uncertainty computes, cell for
+// cell, and their means are the aggregates' means.
+TEST(ExportUncertainty, IntervalAndMethodTablesCarryTheBootstrap) {
+  const auto result = bis::test::small_result();
+  const Table intervals = interval_table(result);
+  ASSERT_EQ(intervals.rows.size(), 2u);
+  const auto column = [](const Table& t, const std::string& name) {
+    const auto it = std::find(t.columns.begin(), t.columns.end(), name);
+    EXPECT_NE(it, t.columns.end()) << name;
+    return static_cast<size_t>(it - t.columns.begin());
+  };
+  for (size_t i = 0; i < 2; ++i) {
+    const auto& row = intervals.rows[i];
+    const double mean = std::get<double>(row[column(intervals, "efficiency")]);
+    EXPECT_DOUBLE_EQ(mean, result.aggregates(i).mean().efficiency());
+    EXPECT_LE(std::get<double>(row[column(intervals, "efficiency_lo")]), mean);
+    EXPECT_GE(std::get<double>(row[column(intervals, "efficiency_hi")]), mean);
+  }
+  const Table methods = method_table(result);
+  ASSERT_EQ(methods.rows.size(), 2u);  // ssa and bfm "zb" on ball3d
+  const auto samples = model_samples(result);
+  ASSERT_EQ(samples.size(), 1u);
+  const ModelUncertainty u = analyze_uncertainty(samples[0]);
+  for (size_t m = 0; m < 2; ++m) {
+    const auto& row = methods.rows[m];
+    EXPECT_EQ(std::get<std::string>(row[column(methods, "method")]),
+              u.methods[m].method);
+    EXPECT_EQ(std::get<double>(row[column(methods, "p_best")]),
+              u.methods[m].p_best);
+    EXPECT_EQ(std::get<double>(row[column(methods, "p_null")]),
+              u.methods[m].p_null);
+    for (size_t b = 0; b < 2; ++b)
+      EXPECT_EQ(
+          std::get<double>(
+              row[column(methods, "p_improvement:" + u.methods[b].method)]),
+          u.p_improvement[m][b]);
+  }
+  // ssa collides in one of three scenarios: never below 0.05 per episode in
+  // any resample that draws it, so its score is null with P(null) > 0.
+  EXPECT_TRUE(std::holds_alternative<std::monostate>(
+      methods.rows[0][column(methods, "score")]));
 }
 
 }  // namespace

@@ -2,9 +2,11 @@
 // outputs derived from --results, and a third party's method joined in
 // (the out-of-tree example controller, and a twin of sss whose answer is
 // known exactly).
+#include <google/protobuf/struct.pb.h>
 #include <google/protobuf/util/json_util.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -107,6 +109,39 @@ TEST(Leaderboard, PrintsEveryTrackWithItsStatisticsAndReusesResults) {
       EXPECT_NEAR(p_best + m.p_no_method(), 1.0, 1e-9) << m.robot();
       EXPECT_EQ(m.configurations_size(), 4);
     }
+  }
+  // bis frontier --format=json carries the same statistics per method.
+  const auto f = run_bis("frontier " + dir + "/out/one.binpb --format=json");
+  ASSERT_EQ(f.exit_code, 0) << f.output;
+  google::protobuf::ListValue methods;
+  ASSERT_TRUE(
+      google::protobuf::util::JsonStringToMessage(f.output, &methods).ok())
+      << f.output;
+  ASSERT_EQ(methods.values_size(), 4);  // 2 models x 2 methods
+  for (const auto& v : methods.values()) {
+    const auto& fields = v.struct_value().fields();
+    const auto& u = fields.at("uncertainty").struct_value().fields();
+    const auto& m = model(board.tracks(0), fields.at("robot").string_value());
+    const auto& row =
+        m.methods(method_index(m, fields.at("method").string_value()));
+    // The held-out score uses its own splits (not the resample count, 500
+    // above and the frontier's default 2000): the same number, printed to
+    // six significant digits.
+    ASSERT_EQ(
+        u.at("held_out").kind_case() == google::protobuf::Value::kNullValue,
+        !row.has_held_out());
+    if (row.has_held_out()) {
+      EXPECT_NEAR(u.at("held_out").number_value(), row.held_out(),
+                  1e-5 * std::abs(row.held_out()) + 1e-12);
+    }
+    EXPECT_EQ(u.at("p_improvement").struct_value().fields_size(), 2);
+    for (const auto& p : fields.at("points").list_value().values())
+      EXPECT_EQ(p.struct_value()
+                    .fields()
+                    .at("efficiency_interval")
+                    .list_value()
+                    .values_size(),
+                2);
   }
   // The same inputs again: both results are reused, the numbers identical.
   const std::string first = serialize_deterministic(board);
