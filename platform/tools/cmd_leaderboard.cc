@@ -25,12 +25,14 @@ DEFINE_string(results, "results",
               "leaderboard (leaderboard.md) and the reports; or, with one "
               "experiment, its result file (the rest goes beside it)");
 DEFINE_string(markdown, "",
-              "Where to write the leaderboard in Markdown (default: "
-              "leaderboard.md beside the results)");
+              "Where to write the leaderboard in Markdown, with its JSON "
+              "beside it (default: leaderboard.md in the results folder, or "
+              "leaderboard_NAME+NAME.md for experiments other than the "
+              "headline tracks, so those never overwrite it)");
 DEFINE_string(report, "",
               "Where to write the HTML report of the first track (default: "
-              "report.html beside the results; further tracks get "
-              "report_NAME.html); 'none' for no report");
+              "report.html beside leaderboard.md, named like it; further "
+              "tracks get report_NAME.html); 'none' for no report");
 DEFINE_string(contender, "",
               "An experiment whose controllers (with their grids, and the "
               "robot models it names) join every track: swept on the track's "
@@ -173,7 +175,8 @@ int run_leaderboard(const std::vector<std::string>& args) {
     return kExitUsage;
   }
   std::vector<std::string> experiments = split_commas(FLAGS_experiment);
-  if (experiments.empty())
+  const bool headline = experiments.empty();
+  if (headline)
     experiments = {bundled_scenarios_dir() + "/table1.experiment",
                    bundled_scenarios_dir() + "/paper.experiment"};
   try {
@@ -240,17 +243,26 @@ int run_leaderboard(const std::vector<std::string>& args) {
       analyses.push_back(host::analyze_track(
           t.result, t.spec.title().empty() ? t.spec.name() : t.spec.title(),
           t.spec.paper_table(), stats));
-    const fs::path markdown = FLAGS_markdown.empty()
-                                  ? out.folder / "leaderboard.md"
-                                  : fs::path(FLAGS_markdown);
+    // Other experiments than the headline ones write files of their own
+    // names into a shared results folder, so the headline leaderboard and
+    // report are never overwritten by a custom one.
+    std::string suffix;
+    if (!headline && !out.single_result)
+      for (const auto& t : tracks)
+        suffix += (suffix.empty() ? "_" : "+") + t.spec.name();
+    const fs::path markdown =
+        FLAGS_markdown.empty() ? out.folder / ("leaderboard" + suffix + ".md")
+                               : fs::path(FLAGS_markdown);
     host::write_text_file(markdown, host::tracks_markdown(analyses), true);
     const fs::path json =
         markdown.parent_path() / (markdown.stem().string() + ".json");
     host::write_text_file(json, host::leaderboard_json(analyses), true);
     std::vector<std::string> reports;
     if (FLAGS_report != "none") {
-      const fs::path first = FLAGS_report.empty() ? out.folder / "report.html"
-                                                  : fs::path(FLAGS_report);
+      const fs::path first =
+          FLAGS_report.empty()
+              ? markdown.parent_path() / ("report" + suffix + ".html")
+              : fs::path(FLAGS_report);
       for (size_t i = 0; i < tracks.size(); ++i) {
         const fs::path path =
             i == 0 ? first
@@ -259,7 +271,7 @@ int run_leaderboard(const std::vector<std::string>& args) {
                           first.extension().string());
         reports.push_back(write_experiment_report(
             tracks[i].result, tracks[i].experiment.string(), FLAGS_plugins,
-            path.string()));
+            path.string(), stats));
       }
     }
     std::printf(

@@ -61,12 +61,13 @@ size_t write_report(const bis::v1::ResultFile& result,
 
 }  // namespace
 
-std::string write_experiment_report(const bis::v1::ResultFile& result,
-                                    const std::string& experiment,
-                                    const std::string& plugins,
-                                    const std::string& path) {
+std::string write_experiment_report(
+    const bis::v1::ResultFile& result, const std::string& experiment,
+    const std::string& plugins, const std::string& path,
+    const host::UncertaintyOptions& statistics) {
   host::ReportSelection selection;
   selection.best_effort = true;
+  selection.uncertainty = statistics;
   // The experiment names its scenario folder relative to itself.
   bis::v1::Experiment spec;
   host::read_proto(experiment, &spec);

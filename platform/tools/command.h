@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/uncertainty.h"
 #include "bis/result.pb.h"
 
 namespace bis::tools {
@@ -37,11 +38,13 @@ int run_replay(const std::vector<std::string>& args);
 
 /// Writes the HTML report of `result`, a sweep of `experiment` (whose
 /// scenarios the traced figures are re-simulated on), to `path`, replacing
-/// it; figures that cannot be made become notes in the page. Returns path.
+/// it; figures that cannot be made become notes in the page; `statistics`
+/// are the bootstrap's options (the leaderboard's). Returns path.
 std::string write_experiment_report(const bis::v1::ResultFile& result,
                                     const std::string& experiment,
                                     const std::string& plugins,
-                                    const std::string& path);
+                                    const std::string& path,
+                                    const host::UncertaintyOptions& statistics);
 int run_frontier(const std::vector<std::string>& args);
 
 /// Exit codes: 0 success, 1 a run that completed with a negative finding

@@ -78,10 +78,14 @@ TEST(Leaderboard, PrintsEveryTrackWithItsStatisticsAndReusesResults) {
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("Track two: two"), std::string::npos);
-  for (const char* f :
-       {"one.binpb", "two.binpb", "leaderboard.md", "leaderboard.json"})
+  // Named for the experiments, so the headline leaderboard.md in a shared
+  // results folder is never overwritten by a custom one.
+  for (const char* f : {"one.binpb", "two.binpb", "leaderboard_one+two.md",
+                        "leaderboard_one+two.json"})
     EXPECT_TRUE(fs::exists(dir + "/out/" + f)) << f;
-  const auto board = read_board(dir + "/out/leaderboard.json");
+  EXPECT_FALSE(fs::exists(dir + "/out/leaderboard.md"));
+  const std::string json = dir + "/out/leaderboard_one+two.json";
+  const auto board = read_board(json);
   ASSERT_EQ(board.tracks_size(), 2);
   for (const auto& t : board.tracks()) {
     EXPECT_EQ(t.replications(), 2u);
@@ -152,7 +156,8 @@ TEST(Leaderboard, PrintsEveryTrackWithItsStatisticsAndReusesResults) {
       << again.output;
   EXPECT_NE(again.output.find("reusing " + dir + "/out/two.binpb"),
             std::string::npos);
-  EXPECT_EQ(serialize_deterministic(read_board(dir + "/out/leaderboard.json")),
+  EXPECT_EQ(serialize_deterministic(
+                read_board(dir + "/out/leaderboard_one+two.json")),
             first);
 }
 
@@ -197,7 +202,7 @@ TEST(Leaderboard, ATwinOfSssTiesWithItExactly) {
                          " --contender=" + twin + " --results=" + dir +
                          "/out --report=none --resamples=400");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto board = read_board(dir + "/out/leaderboard.json");
+  const auto board = read_board(dir + "/out/leaderboard_base.json");
   const auto& ball = model(board.tracks(0), "ball3d");
   ASSERT_EQ(ball.methods_size(), 3);
   const int sss = method_index(ball, "sss");
@@ -232,7 +237,7 @@ TEST(Leaderboard, TheExampleControllerJoinsAsAThirdPartysMethod) {
                          "/examples/custom_controller/leaderboard.experiment");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("cautious_ssa"), std::string::npos) << r.output;
-  const auto board = read_board(dir + "/out/leaderboard.json");
+  const auto board = read_board(dir + "/out/leaderboard_base.json");
   for (const char* robot : {"ball3d", "arm4dof"}) {
     const auto& m = model(board.tracks(0), robot);
     ASSERT_EQ(m.methods_size(), 3) << robot;

@@ -5,12 +5,20 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <regex>
 #include <sstream>
 
+#include "analysis/method_analysis.h"
+#include "analysis/paper_table.h"
+#include "analysis/uncertainty.h"
 #include "bis/result.pb.h"
+#include "bis/scenario.pb.h"
 #include "io/proto_io.h"
 #include "report/plot.h"
 #include "report/svg.h"
@@ -88,6 +96,56 @@ std::vector<SeriesTag> series_of(const std::string& plot) {
   return out;
 }
 
+double number_attribute(const std::string& text, size_t at,
+                        const std::string& name) {
+  const std::string v = attribute(text, at, name);
+  EXPECT_FALSE(v.empty()) << "no attribute " << name;
+  return v.empty() ? std::nan("") : std::stod(v);
+}
+
+// The frame of a plot (its data area) in pixels, and the data range of its
+// axes: what a value maps to on screen.
+struct Frame {
+  double x = 0, y = 0, width = 0, height = 0;
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
+  double px(double v) const {
+    return x + (v - x_min) / (x_max - x_min) * width;
+  }
+  double py(double v) const {
+    return y + (y_max - v) / (y_max - y_min) * height;
+  }
+};
+
+Frame plot_frame(const std::string& plot, bool y_axis = true) {
+  Frame f;
+  const size_t cls = plot.find("class=\"frame\"");
+  EXPECT_NE(cls, std::string::npos);
+  if (cls == std::string::npos) return f;
+  const size_t rect = plot.rfind("<rect", cls);
+  f.x = number_attribute(plot, rect, "x");
+  f.y = number_attribute(plot, rect, "y");
+  f.width = number_attribute(plot, rect, "width");
+  f.height = number_attribute(plot, rect, "height");
+  const size_t ax = plot.find("<g class=\"axis x\"");
+  EXPECT_NE(ax, std::string::npos);
+  if (ax == std::string::npos) return f;
+  f.x_min = number_attribute(plot, ax, "data-min");
+  f.x_max = number_attribute(plot, ax, "data-max");
+  if (!y_axis) return f;
+  const size_t ay = plot.find("<g class=\"axis y\"");
+  EXPECT_NE(ay, std::string::npos);
+  if (ay == std::string::npos) return f;
+  f.y_min = number_attribute(plot, ay, "data-min");
+  f.y_max = number_attribute(plot, ay, "data-max");
+  return f;
+}
+
+// The text between the end of the tag at `at` and the next '<'.
+std::string text_after(const std::string& text, size_t at) {
+  const size_t start = text.find('>', at) + 1;
+  return text.substr(start, text.find('<', start) - start);
+}
+
 // An axis group with ticks, tick labels and a non-empty axis label.
 void expect_axis(const std::string& plot, const std::string& axis,
                  const std::string& where) {
@@ -144,6 +202,70 @@ TEST(ReportSvg, PlotHasAxesSeriesAndLegend) {
   EXPECT_EQ(series[1].shapes, 1);
   EXPECT_NE(svg_text.find("<g class=\"legend\" data-count=\"1\""),
             std::string::npos);
+}
+
+TEST(ReportSvg, FixedKeepsItsDecimals) {
+  EXPECT_EQ(svg::fixed(7.1), "7.10");
+  EXPECT_EQ(svg::fixed(0.125, 1), "0.1");
+  EXPECT_EQ(svg::fixed(-0.001), "0.00");
+  EXPECT_EQ(svg::fixed(-1.5), "-1.50");
+}
+
+TEST(ReportSvg, ErrorBarsAndSpansSitWhereTheirValuesMap) {
+  Plot p;
+  p.id = "e";
+  p.x_label = "x";
+  p.y_label = "y";
+  p.series.push_back({.name = "m",
+                      .role = "hybrid",
+                      .kind = SeriesKind::kMarkers,
+                      .data = {{-2, 5}, {0, 3}},
+                      .y_errors = {std::pair{4.0, 9.5}, std::nullopt}});
+  p.x_spans.push_back({.lo = -1.5, .hi = 0, .role = "zoom"});
+  const std::string text = render_plot(p);
+  const Frame f = plot_frame(text);
+  // The bar reaches 9.5, above every datum: the axis covers it.
+  EXPECT_GE(f.y_max, 9.5);
+  EXPECT_EQ(count(text, "class=\"errorbar\""), 1);
+  const size_t bar = text.find("<line class=\"errorbar\"");
+  ASSERT_NE(bar, std::string::npos);
+  EXPECT_DOUBLE_EQ(number_attribute(text, bar, "data-lo"), 4.0);
+  EXPECT_DOUBLE_EQ(number_attribute(text, bar, "data-hi"), 9.5);
+  EXPECT_NEAR(number_attribute(text, bar, "x1"), f.px(-2), 0.01);
+  EXPECT_NEAR(number_attribute(text, bar, "y1"), f.py(4.0), 0.01);
+  EXPECT_NEAR(number_attribute(text, bar, "y2"), f.py(9.5), 0.01);
+  const size_t span = text.find("<rect class=\"span zoom\"");
+  ASSERT_NE(span, std::string::npos);
+  EXPECT_NEAR(number_attribute(text, span, "x"), f.px(-1.5), 0.01);
+  EXPECT_NEAR(number_attribute(text, span, "width"), f.px(0) - f.px(-1.5),
+              0.02);
+}
+
+TEST(ReportSvg, BarChartHasARowPerEntryWithItsNumbers) {
+  BarChart c;
+  c.id = "b";
+  c.title = "B";
+  c.x_label = "p";
+  c.value_name = "P(best)";
+  c.secondary_name = "P(null)";
+  c.rows = {{.label = "a", .role = "method", .value = 0.6, .secondary = 0.1},
+            {.label = "b", .role = "method", .value = 0.3},
+            {.label = "rest", .role = "rest", .value = 0.1}};
+  const std::string text = render_bar_chart(c);
+  EXPECT_EQ(count(text, "<g class=\"bar method\""), 2);
+  EXPECT_EQ(count(text, "<g class=\"bar rest\""), 1);
+  const size_t a = text.find("data-label=\"a\"");
+  ASSERT_NE(a, std::string::npos);
+  const size_t g = text.rfind("<g", a);
+  EXPECT_DOUBLE_EQ(number_attribute(text, g, "data-value"), 0.6);
+  EXPECT_DOUBLE_EQ(number_attribute(text, g, "data-secondary"), 0.1);
+  EXPECT_EQ(text_after(text, text.find("class=\"value\" font-weight", g)),
+            "0.60");
+  // The bar of 0.6 is 0.6 of the axis.
+  const Frame f = plot_frame(text, false);
+  EXPECT_DOUBLE_EQ(f.x_max, 1);
+  const size_t rect = text.rfind("<rect", text.find("class=\"value\"", g));
+  EXPECT_NEAR(number_attribute(text, rect, "width"), 0.6 * f.width, 0.01);
 }
 
 // The pages built once from a small sweep, opened in Chromium.
@@ -251,12 +373,16 @@ TEST_F(ReportBrowser, EveryPlotHasAxesAndSeriesWithData) {
                                    "--dump-dom", "report_dom");
   ASSERT_FALSE(dom.empty());
   const auto all = plots(dom);
-  // 5 trade-off plots, 2 profiles, 2 top views, 6 phase graphs (the
+  // 5 trade-off plots, their zoomed panels (ReportShowsHowSureItIs checks
+  // which models have one), 2 profiles, 2 top views, 6 phase graphs (the
   // methods of ball2d).
-  EXPECT_EQ(all.size(), 15u);
+  const int zooms = count(dom, "id=\"tradeoff-zoom-");
+  EXPECT_GE(zooms, 1);
+  EXPECT_EQ(all.size(), 15u + zooms);
   std::vector<std::string> ids;
   for (const auto& p : all) {
     const std::string id = attribute(p, 0, "id");
+    const bool zoom = id.rfind("tradeoff-zoom-", 0) == 0;
     ids.push_back(id);
     expect_axis(p, "x", id);
     expect_axis(p, "y", id);
@@ -268,8 +394,9 @@ TEST_F(ReportBrowser, EveryPlotHasAxesAndSeriesWithData) {
       if (s.role == "points" || s.role == "field")
         EXPECT_EQ(s.shapes, s.count) << id << " " << s.role;
     }
-    EXPECT_NE(p.find("<g class=\"legend\""), std::string::npos) << id;
-    if (id.rfind("tradeoff-", 0) == 0) {
+    // A zoomed panel shares the legend of the panel beside it.
+    EXPECT_EQ(p.find("<g class=\"legend\"") != std::string::npos, !zoom) << id;
+    if (id.rfind("tradeoff-", 0) == 0 && !zoom) {
       int points = 0, frontiers = 0, hybrids = 0;
       for (const auto& s : series) {
         points += s.role == "points";
@@ -297,6 +424,235 @@ TEST_F(ReportBrowser, EveryPlotHasAxesAndSeriesWithData) {
   EXPECT_EQ(count(rows, "<td"), 6 * 5);
   // The re-simulated episodes equal the swept ones: no note says otherwise.
   EXPECT_EQ(dom.find("differs from the stored one"), std::string::npos);
+}
+
+// Recomputes the zoom range the report documents: from 0 down to the lower
+// of the median configuration safety and the least safe hybrid-score
+// configuration, plus 5%, at most 50 times magnified, rounded away from 0
+// to two significant digits; none when it spans more than half the axis.
+std::optional<double> expected_zoom(const RobotAnalysis& robot,
+                                    double full_lo) {
+  std::vector<double> safety;
+  for (const auto& m : robot.methods)
+    for (const auto& p : m.points) safety.push_back(p.safety);
+  std::sort(safety.begin(), safety.end());
+  const size_t n = safety.size();
+  double lo = n % 2 ? safety[n / 2] : (safety[n / 2 - 1] + safety[n / 2]) / 2;
+  for (const auto& m : robot.methods)
+    for (const auto& p : m.points)
+      if (m.hybrid.value && p.configuration == m.hybrid.configuration)
+        lo = std::min(lo, p.safety);
+  lo = std::min(1.05 * lo, full_lo / 50);
+  const double unit = std::pow(10.0, std::floor(std::log10(-lo)) - 1);
+  lo = -std::ceil(-lo / unit - 1e-9) * unit;
+  if (lo < full_lo / 2) return std::nullopt;
+  return lo;
+}
+
+// The body of the first element that starts with `open` in `text`, up to
+// the first `close` after it.
+std::string element(const std::string& text, const std::string& open,
+                    const std::string& close) {
+  const size_t p = text.find(open);
+  if (p == std::string::npos) return "";
+  return text.substr(p, text.find(close, p) - p);
+}
+
+// The figures against the statistics recomputed from the result: each
+// hybrid diamond's error bar ends at its interval (in data and in pixels),
+// one P(best) bar per method summing with P(no method) to 1, the zoomed
+// panel's range, the tables' intervals and the profile's time axis.
+TEST_F(ReportBrowser, ReportShowsHowSureItIs) {
+  const std::string dom = chromium("file://" + *dir_ + "/report/report.html",
+                                   "--dump-dom", "report_stats");
+  ASSERT_FALSE(dom.empty());
+  bis::v1::ResultFile result;
+  read_proto(*dir_ + "/smoke.binpb", &result);
+  const std::vector<RobotAnalysis> robots = analyze_results(result);
+  const std::vector<ModelSamples> samples = model_samples(result);
+  std::map<std::string, std::string> by_id;
+  for (const auto& p : plots(dom)) by_id[attribute(p, 0, "id")] = p;
+  std::map<std::string, ModelUncertainty> stats;
+  for (const auto& robot : robots) {
+    SCOPED_TRACE(robot.robot);
+    const auto ms = std::find_if(
+        samples.begin(), samples.end(),
+        [&](const ModelSamples& m) { return m.robot == robot.robot; });
+    ASSERT_NE(ms, samples.end());
+    // The report's bootstrap: the defaults (the leaderboard's).
+    const ModelUncertainty& u = stats[robot.robot] = analyze_uncertainty(*ms);
+    ASSERT_EQ(u.resamples, UncertaintyOptions{}.resamples);
+    const auto find = [&](const std::string& method) {
+      const MethodUncertainty* out = nullptr;
+      for (const auto& m : u.methods)
+        if (m.method == method) out = &m;
+      return out;
+    };
+
+    ASSERT_TRUE(by_id.count("tradeoff-" + robot.robot));
+    const std::string& full = by_id["tradeoff-" + robot.robot];
+    const Frame ff = plot_frame(full);
+    const std::optional<double> zoom = expected_zoom(robot, ff.x_min);
+    ASSERT_EQ(by_id.count("tradeoff-zoom-" + robot.robot), zoom ? 1u : 0u);
+    std::vector<const std::string*> panels = {&full};
+    if (zoom) {
+      const std::string& zoomed = by_id["tradeoff-zoom-" + robot.robot];
+      const Frame zf = plot_frame(zoomed);
+      EXPECT_NEAR(zf.x_min, *zoom, 1e-9);
+      EXPECT_EQ(zf.x_max, 0);
+      // Only the safety axis is stretched.
+      EXPECT_EQ(zf.y_min, ff.y_min);
+      EXPECT_EQ(zf.y_max, ff.y_max);
+      const size_t span = full.find("<rect class=\"span zoom\"");
+      ASSERT_NE(span, std::string::npos);
+      EXPECT_NEAR(number_attribute(full, span, "data-lo"), *zoom, 1e-9);
+      EXPECT_EQ(number_attribute(full, span, "data-hi"), 0);
+      EXPECT_NEAR(number_attribute(full, span, "x"), ff.px(*zoom), 0.01);
+      panels.push_back(&zoomed);
+    }
+    for (const std::string* panel : panels) {
+      const Frame f = plot_frame(*panel);
+      int diamonds = 0;
+      for (const auto& m : robot.methods) {
+        if (!m.hybrid.value) continue;
+        SCOPED_TRACE(m.controller_label);
+        ++diamonds;
+        const std::string body =
+            element(*panel,
+                    "<g class=\"series hybrid\" data-name=\"" +
+                        m.controller_label + "\"",
+                    "</g>");
+        ASSERT_FALSE(body.empty()) << "no diamond";
+        EXPECT_EQ(count(body, "<polygon"), 1);
+        const MethodUncertainty* mu = find(m.controller_label);
+        ASSERT_NE(mu, nullptr);
+        ASSERT_TRUE(mu->score);
+        EXPECT_DOUBLE_EQ(*mu->score, *m.hybrid.value);
+        if (!mu->score_interval) {
+          EXPECT_EQ(count(body, "class=\"errorbar\""), 0);
+          continue;
+        }
+        const size_t bar = body.find("<line class=\"errorbar\"");
+        ASSERT_NE(bar, std::string::npos) << "no error bar";
+        const double lo = number_attribute(body, bar, "data-lo");
+        const double hi = number_attribute(body, bar, "data-hi");
+        EXPECT_NEAR(lo, mu->score_interval->lo, 1e-6);
+        EXPECT_NEAR(hi, mu->score_interval->hi, 1e-6);
+        EXPECT_NEAR(number_attribute(body, bar, "y1"), f.py(lo), 0.01);
+        EXPECT_NEAR(number_attribute(body, bar, "y2"), f.py(hi), 0.01);
+        for (const char* end : {"y1", "y2"}) {
+          EXPECT_GE(number_attribute(body, bar, end), f.y - 0.01) << end;
+          EXPECT_LE(number_attribute(body, bar, end), f.y + f.height + 0.01)
+              << end;
+        }
+        // Through the diamond, inside the frame.
+        const double x = number_attribute(body, bar, "x1");
+        EXPECT_EQ(number_attribute(body, bar, "x2"), x);
+        EXPECT_GE(x, f.x - 0.01);
+        EXPECT_LE(x, f.x + f.width + 0.01);
+        const TradeoffPoint& p = *std::find_if(
+            m.points.begin(), m.points.end(), [&](const TradeoffPoint& t) {
+              return t.configuration == m.hybrid.configuration;
+            });
+        EXPECT_NEAR(x, f.px(p.safety), 0.01);
+      }
+      EXPECT_EQ(count(*panel, "<g class=\"series hybrid\""), diamonds);
+    }
+
+    // P(best): one bar per method, in the paper's order, numbers printed.
+    const size_t id = dom.find("id=\"pbest-" + robot.robot + "\"");
+    ASSERT_NE(id, std::string::npos) << "no P(best) chart";
+    const size_t start = dom.rfind("<svg", id);
+    const std::string chart = dom.substr(start, dom.find("</svg>", id) - start);
+    EXPECT_NEAR(number_attribute(chart, 0, "data-p-no-method"), u.p_no_method,
+                1e-6);
+    ScoreTable names;
+    for (const auto& m : u.methods) names.methods.push_back(m.method);
+    std::vector<std::string> want, got;
+    for (const size_t i : method_display_order(names))
+      want.push_back(names.methods[i]);
+    double sum = 0;
+    const std::string open = "<g class=\"bar method\"";
+    for (size_t b = chart.find(open); b != std::string::npos;
+         b = chart.find(open, b + 1)) {
+      const std::string label = attribute(chart, b, "data-label");
+      got.push_back(label);
+      const MethodUncertainty* mu = find(label);
+      ASSERT_NE(mu, nullptr) << label;
+      const double v = number_attribute(chart, b, "data-value");
+      EXPECT_NEAR(v, mu->p_best, 1e-6) << label;
+      EXPECT_NEAR(number_attribute(chart, b, "data-secondary"), mu->p_null,
+                  1e-6)
+          << label;
+      EXPECT_EQ(text_after(chart, chart.find("class=\"value\" font-weight", b)),
+                svg::fixed(mu->p_best, 2))
+          << label;
+      sum += v;
+    }
+    EXPECT_EQ(got, want);
+    const size_t rest = chart.find("<g class=\"bar rest\"");
+    ASSERT_NE(rest, std::string::npos);
+    EXPECT_NEAR(number_attribute(chart, rest, "data-value"), u.p_no_method,
+                1e-6);
+    EXPECT_NEAR(sum + u.p_no_method, 1, 1e-5);
+  }
+
+  // The table: each score with its interval and P(best).
+  const std::string table =
+      element(dom, "<table class=\"scores\" id=\"scores-bis\"", "</table>");
+  ASSERT_FALSE(table.empty());
+  std::vector<std::string> models;
+  const std::string header = table.substr(0, table.find("</tr>"));
+  // The first header cell is the empty corner.
+  for (size_t h = header.find("<th>", header.find("</th>"));
+       h != std::string::npos; h = header.find("<th>", h + 1))
+    models.push_back(text_after(header, h));
+  EXPECT_EQ(models.size(), robots.size());
+  int cells = 0;
+  for (size_t row = table.find("<tr><th>", header.size());
+       row != std::string::npos; row = table.find("<tr><th>", row + 1)) {
+    const std::string method = text_after(table, row + 4);
+    const std::string tr = table.substr(row, table.find("</tr>", row) - row);
+    size_t column = 0;
+    for (size_t td = tr.find("<td"); td != std::string::npos;
+         td = tr.find("<td", td + 1), ++column) {
+      ASSERT_LT(column, models.size());
+      SCOPED_TRACE(models[column] + " " + method);
+      const ModelUncertainty& u = stats[models[column]];
+      const MethodUncertainty* mu = nullptr;
+      for (const auto& m : u.methods)
+        if (m.method == method) mu = &m;
+      ASSERT_NE(mu, nullptr);
+      ++cells;
+      const std::string cell = tr.substr(td, tr.find("</td>", td) - td);
+      EXPECT_NEAR(number_attribute(cell, 0, "data-p-best"), mu->p_best, 1e-6);
+      EXPECT_NE(cell.find("P(best) " + svg::fixed(mu->p_best, 2)),
+                std::string::npos);
+      const std::string value =
+          text_after(cell, cell.find("<span class=\"v\""));
+      EXPECT_EQ(value, mu->score ? svg::fixed(*mu->score, 2) : "null");
+      if (mu->score && mu->score_interval)
+        EXPECT_NE(cell.find("<span class=\"ci\">[" +
+                            svg::fixed(mu->score_interval->lo, 2) + ", " +
+                            svg::fixed(mu->score_interval->hi, 2) + "]"),
+                  std::string::npos)
+            << cell;
+      else
+        EXPECT_EQ(cell.find("class=\"ci\""), std::string::npos) << cell;
+    }
+  }
+  EXPECT_EQ(cells, 6 * 5);
+
+  // The profiles end where the episode ends.
+  bis::v1::Scenario scenario;
+  read_proto(kSource + "/scenarios/smoke/scenario_000.txtpb", &scenario);
+  const double length = scenario.frame_count() * scenario.frame_period();
+  for (const char* id : {"profile-distance", "profile-rate"}) {
+    ASSERT_TRUE(by_id.count(id)) << id;
+    const Frame f = plot_frame(by_id[id]);
+    EXPECT_EQ(f.x_min, 0) << id;
+    EXPECT_NEAR(f.x_max, length, 1e-9) << id;
+  }
 }
 
 TEST_F(ReportBrowser, ReportScreenshot) {

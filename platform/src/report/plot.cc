@@ -22,8 +22,9 @@ double tick_step(double lo, double hi, int max_ticks) {
   return 10 * mag;
 }
 
-// The data range of every series (cells count with their extent), padded by
-// 4% and widened to whole tick steps so the frame sits on ticks.
+}  // namespace
+
+// Widened to whole tick steps so the frame sits on ticks.
 std::pair<double, double> auto_range(const Plot& plot, bool x_axis) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const auto& s : plot.series) {
@@ -34,6 +35,13 @@ std::pair<double, double> auto_range(const Plot& plot, bool x_axis) {
       lo = std::min(lo, v - half);
       hi = std::max(hi, v + half);
     }
+    // An error bar cut off by the frame would understate the uncertainty.
+    if (!x_axis)
+      for (const auto& e : s.y_errors)
+        if (e && std::isfinite(e->first) && std::isfinite(e->second)) {
+          lo = std::min(lo, e->first);
+          hi = std::max(hi, e->second);
+        }
   }
   if (!std::isfinite(lo)) return {0, 1};
   if (hi - lo < 1e-9) {
@@ -47,6 +55,8 @@ std::pair<double, double> auto_range(const Plot& plot, bool x_axis) {
   const double step = tick_step(lo, hi, 6);
   return {std::floor(lo / step) * step, std::ceil(hi / step) * step};
 }
+
+namespace {
 
 std::string tick_label(double v, double step) {
   const int decimals =
@@ -129,6 +139,7 @@ std::string render_plot(const Plot& plot) {
   const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1;
   const double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;
   out += "<g class=\"axis x\" data-ticks=\"" + std::to_string(xt.size()) +
+         "\" data-min=\"" + num(x0, 6) + "\" data-max=\"" + num(x1, 6) +
          "\" font-size=\"11\">";
   out += svg::line(kLeft, kTop + ph, kLeft + pw, kTop + ph, "stroke=\"#333\"");
   for (const double v : xt) {
@@ -142,6 +153,7 @@ std::string render_plot(const Plot& plot) {
                    "class=\"axis-label\" text-anchor=\"middle\" "
                    "font-size=\"12\"");
   out += "</g><g class=\"axis y\" data-ticks=\"" + std::to_string(yt.size()) +
+         "\" data-min=\"" + num(y0, 6) + "\" data-max=\"" + num(y1, 6) +
          "\" font-size=\"11\">";
   out += svg::line(kLeft, kTop, kLeft, kTop + ph, "stroke=\"#333\"");
   for (const double v : yt) {
@@ -156,6 +168,20 @@ std::string render_plot(const Plot& plot) {
       "transform=\"translate(14," +
       num(kTop + ph / 2) + ") rotate(-90)\">" + svg::escape(plot.y_label) +
       "</text></g>";
+
+  for (const auto& span : plot.x_spans) {
+    const double a = sx(std::max(span.lo, x0)), b = sx(std::min(span.hi, x1));
+    if (!(b > a)) continue;
+    out += "<rect class=\"span " + svg::escape(span.role) + "\" data-lo=\"" +
+           num(span.lo, 6) + "\" data-hi=\"" + num(span.hi, 6) + "\" x=\"" +
+           num(a) + "\" y=\"" + num(kTop) + "\" width=\"" + num(b - a) +
+           "\" height=\"" + num(ph) + "\" fill=\"" + svg::escape(span.color) +
+           "\" fill-opacity=\"" + num(span.opacity) + "\"/>";
+    if (!span.label.empty())
+      out += svg::text(a - 3, kTop + 12, span.label,
+                       "class=\"span-label\" text-anchor=\"end\" "
+                       "font-size=\"10\" fill=\"#666\"");
+  }
 
   for (const auto& s : plot.series) {
     const std::string color = svg::escape(s.color);
@@ -193,12 +219,26 @@ std::string render_plot(const Plot& plot) {
         break;
       case SeriesKind::kMarkers:
         for (size_t i = 0; i < s.data.size(); ++i) {
-          out +=
-              "<g>" +
-              svg::diamond(sx(s.data[i].first), sy(s.data[i].second), s.width,
-                           "fill=\"" + color +
-                               "\" stroke=\"#000\" stroke-width=\"1.2\"") +
-              tip(i) + "</g>";
+          const double x = sx(s.data[i].first);
+          out += "<g>";
+          if (i < s.y_errors.size() && s.y_errors[i]) {
+            // The bar is one element with its ends in y1/y2 (a test maps
+            // data-lo/data-hi to pixels and compares); the caps are extra.
+            const auto [lo, hi] = *s.y_errors[i];
+            const std::string stroke =
+                "stroke=\"" + color + "\" stroke-width=\"2\"";
+            out += "<line class=\"errorbar\" data-lo=\"" + num(lo, 6) +
+                   "\" data-hi=\"" + num(hi, 6) + "\" x1=\"" + num(x) +
+                   "\" y1=\"" + num(sy(lo)) + "\" x2=\"" + num(x) + "\" y2=\"" +
+                   num(sy(hi)) + "\" " + stroke + "/>";
+            for (const double v : {lo, hi})
+              out += svg::line(x - 4, sy(v), x + 4, sy(v),
+                               "class=\"errorbar-cap\" " + stroke);
+          }
+          out += svg::diamond(x, sy(s.data[i].second), s.width,
+                              "fill=\"" + color +
+                                  "\" stroke=\"#000\" stroke-width=\"1.2\"") +
+                 tip(i) + "</g>";
         }
         break;
       case SeriesKind::kCells: {
@@ -226,6 +266,97 @@ std::string render_plot(const Plot& plot) {
       out += swatch(item, lx, ly);
       out += svg::text(lx + 24, ly + 4, item.label, "");
       ly += 17;
+    }
+    out += "</g>";
+  }
+  out += "</svg>";
+  return out;
+}
+
+std::string render_bar_chart(const BarChart& chart) {
+  constexpr double kLabelWidth = 78, kNumberWidth = 40, kRowHeight = 30;
+  const bool has_key = !chart.value_name.empty();
+  const double top = has_key ? 48 : 30;
+  const double pw = chart.width - kLabelWidth - kNumberWidth;
+  const double ph = kRowHeight * static_cast<double>(chart.rows.size());
+  const double height = top + ph + 40;
+  const double x_max = chart.x_max > 0 ? chart.x_max : 1;
+  const auto sx = [&](double v) {
+    return kLabelWidth + std::clamp(v, 0.0, x_max) / x_max * pw;
+  };
+
+  std::string out = "<svg class=\"chart\" xmlns=\"http://www.w3.org/2000/svg\"";
+  if (!chart.id.empty()) out += " id=\"" + svg::escape(chart.id) + "\"";
+  out += " width=\"" + num(chart.width) + "\" height=\"" + num(height) +
+         "\" viewBox=\"0 0 " + num(chart.width) + " " + num(height) +
+         "\" data-title=\"" + svg::escape(chart.title) + "\"";
+  if (!chart.attributes.empty()) out += " " + chart.attributes;
+  out += ">";
+  out += svg::text(kLabelWidth + pw / 2, 18, chart.title,
+                   "class=\"title\" text-anchor=\"middle\" font-size=\"14\" "
+                   "font-weight=\"bold\"");
+  if (has_key) {
+    double kx = kLabelWidth;
+    out += svg::rect(kx, 27, 12, 9, "fill=\"#555\"");
+    out += svg::text(kx + 16, 35, chart.value_name, "font-size=\"11\"");
+    kx += 24 + 7.0 * static_cast<double>(chart.value_name.size());
+    if (!chart.secondary_name.empty()) {
+      out += svg::rect(kx, 29, 12, 5,
+                       "fill=\"" + svg::escape(chart.secondary_color) + "\"");
+      out += svg::text(kx + 16, 35, chart.secondary_name, "font-size=\"11\"");
+    }
+  }
+  out += svg::rect(kLabelWidth, top, pw, ph,
+                   "class=\"frame\" fill=\"#fff\" stroke=\"#999\"");
+  const auto ticks = nice_ticks(0, x_max, 4);
+  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1;
+  out += "<g class=\"axis x\" data-ticks=\"" + std::to_string(ticks.size()) +
+         "\" data-min=\"0\" data-max=\"" + num(x_max, 6) +
+         "\" font-size=\"11\">";
+  out += svg::line(kLabelWidth, top + ph, kLabelWidth + pw, top + ph,
+                   "stroke=\"#333\"");
+  for (const double v : ticks) {
+    out += svg::line(sx(v), top, sx(v), top + ph,
+                     "class=\"grid\" stroke=\"#eee\"");
+    out += svg::line(sx(v), top + ph, sx(v), top + ph + 4, "stroke=\"#333\"");
+    out += svg::text(sx(v), top + ph + 16, tick_label(v, step),
+                     "class=\"tick\" text-anchor=\"middle\"");
+  }
+  out += svg::text(kLabelWidth + pw / 2, height - 8, chart.x_label,
+                   "class=\"axis-label\" text-anchor=\"middle\" "
+                   "font-size=\"12\"");
+  out += "</g>";
+
+  for (size_t i = 0; i < chart.rows.size(); ++i) {
+    const BarRow& row = chart.rows[i];
+    const double y = top + kRowHeight * static_cast<double>(i);
+    out += "<g class=\"bar " + svg::escape(row.role) + "\" data-label=\"" +
+           svg::escape(row.label) + "\" data-value=\"" + num(row.value, 6) +
+           "\"";
+    if (row.secondary)
+      out += " data-secondary=\"" + num(*row.secondary, 6) + "\"";
+    out += " font-size=\"11\">";
+    if (!row.tooltip.empty())
+      out += "<title>" + svg::escape(row.tooltip) + "</title>";
+    out += svg::text(kLabelWidth - 6, y + 15, row.label,
+                     "class=\"label\" text-anchor=\"end\"");
+    // Bars start at the axis; a zero bar still gets a hairline so the row
+    // reads as "measured: 0" rather than "missing".
+    const double bar_top = y + 5, bar_h = row.secondary ? 12 : 16;
+    const double w = std::max(0.8, sx(row.value) - kLabelWidth);
+    out += svg::rect(kLabelWidth, bar_top, w, bar_h,
+                     "class=\"value\" fill=\"" + svg::escape(row.color) + "\"");
+    out += svg::text(kLabelWidth + w + 4, bar_top + 10,
+                     svg::fixed(row.value, chart.decimals),
+                     "class=\"value\" font-weight=\"bold\"");
+    if (row.secondary) {
+      const double sw = std::max(0.8, sx(*row.secondary) - kLabelWidth);
+      out += svg::rect(kLabelWidth, bar_top + bar_h + 2, sw, 5,
+                       "class=\"secondary\" fill=\"" +
+                           svg::escape(chart.secondary_color) + "\"");
+      out += svg::text(kLabelWidth + sw + 4, bar_top + bar_h + 8,
+                       svg::fixed(*row.secondary, chart.decimals),
+                       "class=\"secondary\" font-size=\"9\" fill=\"#666\"");
     }
     out += "</g>";
   }

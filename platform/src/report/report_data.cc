@@ -199,11 +199,30 @@ int representative_configuration(const MethodAnalysis& method) {
   return -1;
 }
 
+const MethodUncertainty* find_method(const ModelUncertainty& model,
+                                     const std::string& method) {
+  for (const auto& m : model.methods)
+    if (m.method == method) return &m;
+  return nullptr;
+}
+
 ReportData collect_report_data(const bis::v1::ResultFile& result,
                                const ReportSelection& selection,
                                const PluginRegistry& registry) {
   ReportData data;
   data.robots = analyze_results(result);
+  // Once here, so the page only draws; models matched by name, as the
+  // leaderboard's tracks do.
+  data.uncertainty_options = selection.uncertainty;
+  const std::vector<ModelSamples> samples = model_samples(result);
+  for (const auto& r : data.robots) {
+    const ModelSamples* found = nullptr;
+    for (const auto& s : samples)
+      if (s.robot == r.robot) found = &s;
+    data.uncertainty.push_back(
+        found ? analyze_uncertainty(*found, selection.uncertainty)
+              : ModelUncertainty{});
+  }
   double dt = 0.05;  // the bundled scenarios' frame period
   try {
     trace_episodes(result, selection, registry, &data, &dt);

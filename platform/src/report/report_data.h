@@ -1,6 +1,7 @@
-// What the report and the replay need beyond a result file: episodes
-// re-simulated with their traces (result files of sweeps carry none) and
-// each method's safety correction over the (d, d_dot) plane of a ball model.
+// What the report and the replay need beyond a result file: the bootstrap
+// uncertainty of every hybrid score, episodes re-simulated with their traces
+// (result files of sweeps carry none) and each method's safety correction
+// over the (d, d_dot) plane of a ball model.
 #ifndef BIS_HOST_REPORT_REPORT_DATA_H_
 #define BIS_HOST_REPORT_REPORT_DATA_H_
 
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "analysis/method_analysis.h"
+#include "analysis/uncertainty.h"
 #include "bis/result.pb.h"
 #include "loader/plugin_registry.h"
 #include "run/run_plan.h"
@@ -69,6 +71,13 @@ struct ReportSelection {
   /// When true, a failure to re-simulate becomes a note in the report
   /// instead of an exception (bis leaderboard must not fail for it).
   bool best_effort = false;
+  /// The bootstrap behind the intervals and probabilities of the figures.
+  /// The defaults are the leaderboard's (2000 resamples of the scenarios,
+  /// 200 splits, seed 1), so a report and the leaderboard of the same
+  /// result print the same numbers; a figure would do with 1000 resamples,
+  /// but the whole analysis of the paper experiment takes well under a
+  /// second either way.
+  UncertaintyOptions uncertainty;
 };
 
 /// A re-simulated episode of one method.
@@ -95,19 +104,30 @@ struct PhaseField {
 
 struct ReportData {
   std::vector<RobotAnalysis> robots;
-  std::string robot;           // of the traced episodes
-  std::string scenario;        // of the traced episodes
-  double frame_period = 0.05;  // s, of that scenario
+  /// analyze_uncertainty of each robot model, aligned with `robots` (an
+  /// empty ModelUncertainty, resamples 0, for a model without samples).
+  std::vector<ModelUncertainty> uncertainty;
+  UncertaintyOptions uncertainty_options;  // what `uncertainty` used
+  std::string robot;                       // of the traced episodes
+  std::string scenario;                    // of the traced episodes
+  double frame_period = 0.05;              // s, of that scenario
   std::vector<TracedEpisode> episodes;
   std::vector<PhaseField> phases;
   /// Why a figure is missing or may differ, one sentence each.
   std::vector<std::string> notes;
 };
 
-/// Analyses `result`, re-simulates the selected episodes and evaluates the
-/// phase fields (each method of the result's first ball model, at its
-/// representative configuration). Throws AnalysisError (bad selection),
-/// FileError, LoadError or ParamError unless selection.best_effort.
+/// The entry of `method` (a controller label) in `model`, or nullptr.
+const MethodUncertainty* find_method(const ModelUncertainty& model,
+                                     const std::string& method);
+
+/// Analyses `result` (trade-off points, frontiers, hybrid scores and their
+/// uncertainty with selection.uncertainty), re-simulates the selected
+/// episodes and evaluates the phase fields (each method of the result's
+/// first ball model, at its representative configuration). Throws
+/// AnalysisError for episodes model_samples refuses (always) and for a bad
+/// selection, FileError, LoadError or ParamError (unless
+/// selection.best_effort).
 ReportData collect_report_data(const bis::v1::ResultFile& result,
                                const ReportSelection& selection,
                                const PluginRegistry& registry);

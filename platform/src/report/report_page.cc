@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 
 #include "analysis/paper_table.h"
@@ -26,9 +27,13 @@ margin:24px;color:#222;max-width:1500px}
 h1{font-size:22px}h2{font-size:18px;margin-top:32px;border-bottom:1px solid #ddd}
 .figures{display:flex;flex-wrap:wrap;gap:12px}
 figure{margin:0}figcaption{font-size:12px;color:#555;max-width:560px}
+figure.model{margin:0 0 18px}figure.model figcaption{max-width:1300px}
+.panels{display:flex;flex-wrap:wrap;gap:12px;align-items:flex-start}
 table{border-collapse:collapse;margin:8px 0 16px}
 th,td{border:1px solid #ccc;padding:3px 10px;text-align:right}
-th{background:#f4f4f4}td.best{font-weight:bold}td.second{text-decoration:underline}
+th{background:#f4f4f4}td.best .v{font-weight:bold}
+td.second .v{text-decoration:underline}td .ci{color:#555;font-size:12px}
+td .pbest{display:block;color:#777;font-size:11px}
 .meta{color:#555;font-size:13px}.notes li{color:#a04000}
 </style>)";
 
@@ -37,15 +42,101 @@ std::pair<double, double> union_range(std::pair<double, double> a,
   return {std::min(a.first, b.first), std::max(a.second, b.second)};
 }
 
-// The trade-off plot of one robot model, as the paper draws it.
-std::string tradeoff_plot(const bis::v1::ResultFile& result,
-                          const RobotAnalysis& robot) {
+// A statistic as the tables print it: two decimals, always.
+std::string stat(double v) { return svg::fixed(v, 2); }
+
+std::string interval_text(const Interval& iv) {
+  return "[" + stat(iv.lo) + ", " + stat(iv.hi) + "]";
+}
+
+// The methods of a model in the paper's order (sss, bfm, ssa, sma, pfm),
+// then the others in the model's order: the tables' row order.
+std::vector<const MethodUncertainty*> display_order(
+    const ModelUncertainty& model) {
+  ScoreTable names;
+  for (const auto& m : model.methods) names.methods.push_back(m.method);
+  std::vector<const MethodUncertainty*> out;
+  for (const size_t i : method_display_order(names))
+    out.push_back(&model.methods[i]);
+  return out;
+}
+
+// The region the zoomed trade-off panel magnifies: safety in [lo, 0].
+struct Zoom {
+  double lo = 0;
+  double median = 0;      // median safety of the model's configurations
+  double least_safe = 0;  // of its hybrid-score configurations (if any)
+  std::string least_safe_method;
+};
+
+// Most configurations of a sweep sit near safety 0, while a few unsafe ones
+// stretch the axis to -100 and beyond; the frontiers and every hybrid-score
+// configuration then share a few pixels at the right. The zoom keeps a
+// linear axis (slopes and areas stay comparable) over the safer half of the
+// configurations, widened to every hybrid-score configuration so that no
+// diamond falls outside, with 5% room at the left. Not drawn when it would
+// magnify less than twice (the first panel is then readable as it is).
+std::optional<Zoom> tradeoff_zoom(const RobotAnalysis& robot, double full_lo) {
+  std::vector<double> safety;
+  for (const auto& m : robot.methods)
+    for (const auto& p : m.points) safety.push_back(p.safety);
+  if (safety.empty() || !(full_lo < 0)) return std::nullopt;
+  std::sort(safety.begin(), safety.end());
+  Zoom z;
+  const size_t n = safety.size();
+  z.median = n % 2 ? safety[n / 2] : (safety[n / 2 - 1] + safety[n / 2]) / 2;
+  z.least_safe = 0;
+  double lo = z.median;
+  for (const auto& m : robot.methods) {
+    if (!m.hybrid.value) continue;
+    for (const auto& p : m.points)
+      if (p.configuration == m.hybrid.configuration &&
+          p.safety <= z.least_safe) {
+        z.least_safe = p.safety;
+        z.least_safe_method = m.controller_label;
+      }
+  }
+  lo = std::min(lo, z.least_safe);
+  // A zoom onto exactly 0 has no width: at most 50 times magnified.
+  lo = std::min(1.05 * lo, full_lo / 50);
+  // Two significant digits, rounded away from 0, for a readable range.
+  const double unit = std::pow(10.0, std::floor(std::log10(-lo)) - 1);
+  z.lo = -std::ceil(-lo / unit - 1e-9) * unit;
+  if (z.lo < full_lo / 2) return std::nullopt;
+  return z;
+}
+
+// A polyline in data coordinates cut to x >= lo (the frontier is ordered
+// by safety, so one cut suffices); the cut point lies on the drawn segment.
+std::vector<std::pair<double, double>> clip_left(
+    const std::vector<std::pair<double, double>>& line, double lo) {
+  std::vector<std::pair<double, double>> out;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const auto& [x, y] = line[i];
+    if (x >= lo) {
+      if (out.empty() && i > 0 && line[i - 1].first < lo) {
+        const auto& [px, py] = line[i - 1];
+        out.emplace_back(lo, py + (y - py) * (lo - px) / (x - px));
+      }
+      out.emplace_back(x, y);
+    }
+  }
+  return out;
+}
+
+// The trade-off plot of one robot model, as the paper draws it, with each
+// hybrid score's interval; restricted to safety >= zoom->lo when given.
+Plot tradeoff_plot(const bis::v1::ResultFile& result,
+                   const RobotAnalysis& robot, const ModelUncertainty& stats,
+                   const Zoom* zoom) {
+  const double lo = zoom ? zoom->lo : -std::numeric_limits<double>::infinity();
   Plot plot;
-  plot.id = "tradeoff-" + robot.robot;
-  plot.title = robot.robot;
+  plot.id = (zoom ? "tradeoff-zoom-" : "tradeoff-") + robot.robot;
+  plot.title = zoom ? robot.robot + ": safety " + num(zoom->lo, 3) + " to 0"
+                    : robot.robot;
   plot.x_label = "safety score (closer to 0 is safer)";
   plot.y_label = "efficiency (goals per episode)";
-  plot.width = 600;
+  plot.width = zoom ? 400 : 560;
   plot.height = 380;
   for (const auto& m : robot.methods) {
     if (m.points.empty()) continue;
@@ -57,6 +148,7 @@ std::string tradeoff_plot(const bis::v1::ResultFile& result,
                   .opacity = 0.28,
                   .width = 2.6};
     for (const auto& p : m.points) {
+      if (p.safety < lo) continue;
       points.data.emplace_back(p.safety, p.efficiency);
       points.tooltips.push_back(result.configurations(p.configuration).id() +
                                 ": safety " + num(p.safety, 3) +
@@ -70,9 +162,11 @@ std::string tradeoff_plot(const bis::v1::ResultFile& result,
                     .width = 2.6};
     for (const auto& p : m.frontier)
       frontier.data.emplace_back(p.safety, p.efficiency);
-    plot.series.push_back(std::move(points));
-    plot.series.push_back(std::move(frontier));
-    plot.legend.push_back({m.controller_label, color, SeriesKind::kLine, 1});
+    if (zoom) frontier.data = clip_left(frontier.data, lo);
+    if (!points.data.empty()) plot.series.push_back(std::move(points));
+    if (!frontier.data.empty()) plot.series.push_back(std::move(frontier));
+    if (!zoom)
+      plot.legend.push_back({m.controller_label, color, SeriesKind::kLine, 1});
   }
   // The hybrid-score markers go on top of every curve.
   for (const auto& m : robot.methods) {
@@ -81,35 +175,146 @@ std::string tradeoff_plot(const bis::v1::ResultFile& result,
         m.points.begin(), m.points.end(), [&](const TradeoffPoint& t) {
           return t.configuration == m.hybrid.configuration;
         });
-    plot.series.push_back(
-        {.name = m.controller_label,
-         .role = "hybrid",
-         .kind = SeriesKind::kMarkers,
-         .color = method_color(m.controller_label),
-         .width = 6,
-         .data = {{p.safety, p.efficiency}},
-         .tooltips = {"hybrid score of " + m.controller_label + ": " +
+    std::string tip = "hybrid score of " + m.controller_label + ": " +
                       num(*m.hybrid.value, 3) + " (" +
-                      result.configurations(p.configuration).id() + ")"}});
+                      result.configurations(p.configuration).id() + ")";
+    std::optional<std::pair<double, double>> bar;
+    if (const MethodUncertainty* u = find_method(stats, m.controller_label)) {
+      if (u->score_interval) {
+        bar = std::pair{u->score_interval->lo, u->score_interval->hi};
+        tip += "; 95% interval " + interval_text(*u->score_interval);
+      }
+      tip += "; P(null) " + stat(u->p_null) + ", P(best) " + stat(u->p_best);
+    }
+    plot.series.push_back({.name = m.controller_label,
+                           .role = "hybrid",
+                           .kind = SeriesKind::kMarkers,
+                           .color = method_color(m.controller_label),
+                           .width = 6,
+                           .data = {{p.safety, p.efficiency}},
+                           .tooltips = {tip},
+                           .y_errors = {bar}});
   }
-  plot.legend.push_back({"configuration", "#555", SeriesKind::kPoints, 0.4});
-  plot.legend.push_back({"frontier", "#555", SeriesKind::kLine, 1});
-  plot.legend.push_back({"hybrid score", "#fff", SeriesKind::kMarkers, 1});
-  return render_plot(plot);
+  if (!zoom) {
+    plot.legend.push_back({"configuration", "#555", SeriesKind::kPoints, 0.4});
+    plot.legend.push_back({"frontier", "#555", SeriesKind::kLine, 1});
+    plot.legend.push_back(
+        {"hybrid score, 95% CI", "#fff", SeriesKind::kMarkers, 1});
+  }
+  return plot;
+}
+
+// The probability that each method's hybrid score is the model's highest.
+std::string best_chart(const std::string& robot,
+                       const ModelUncertainty& stats) {
+  BarChart chart;
+  chart.id = "pbest-" + robot;
+  chart.title = robot + ": which method scores best";
+  chart.x_label =
+      "fraction of " + std::to_string(stats.resamples) + " resamples";
+  chart.value_name = "P(best)";
+  chart.secondary_name = "P(null)";
+  chart.secondary_color = "#bbb";
+  chart.attributes = "data-p-no-method=\"" + num(stats.p_no_method, 6) + "\"";
+  for (const MethodUncertainty* m : display_order(stats)) {
+    chart.rows.push_back({.label = m->method,
+                          .role = "method",
+                          .color = method_color(m->method),
+                          .value = m->p_best,
+                          .secondary = m->p_null,
+                          .tooltip = m->method + ": P(best) " +
+                                     svg::fixed(m->p_best, 4) + ", P(null) " +
+                                     svg::fixed(m->p_null, 4)});
+  }
+  chart.rows.push_back({.label = "no method",
+                        .role = "rest",
+                        .color = "#999",
+                        .value = stats.p_no_method,
+                        .secondary = std::nullopt,
+                        .tooltip = "every method's score null: " +
+                                   svg::fixed(stats.p_no_method, 4)});
+  return render_bar_chart(chart);
+}
+
+// One model's figure: the trade-off plot, its zoom, the P(best) chart.
+std::string model_figure(const bis::v1::ResultFile& result,
+                         const RobotAnalysis& robot,
+                         const ModelUncertainty& stats) {
+  Plot full = tradeoff_plot(result, robot, stats, nullptr);
+  // Both panels share the efficiency axis, so a diamond sits at the same
+  // height in each and the zoom stretches the safety axis only.
+  full.y_range = auto_range(full, false);
+  const std::optional<Zoom> zoom =
+      tradeoff_zoom(robot, auto_range(full, true).first);
+  std::string caption;
+  std::string panels;
+  if (zoom) {
+    full.x_spans.push_back(
+        {.lo = zoom->lo, .hi = 0, .role = "zoom", .label = "zoom \u2192"});
+    Plot zoomed = tradeoff_plot(result, robot, stats, &*zoom);
+    zoomed.x_range = std::pair{zoom->lo, 0.0};
+    zoomed.y_range = full.y_range;
+    panels = render_plot(full) + render_plot(zoomed);
+    caption = "Zoom (the shaded band of the first panel): safety from " +
+              num(zoom->lo, 3) + " to 0; the median configuration is at " +
+              num(zoom->median, 3);
+    if (!zoom->least_safe_method.empty())
+      caption += ", the least safe hybrid-score configuration (" +
+                 zoom->least_safe_method + ") at " + num(zoom->least_safe, 3);
+    caption += ".";
+  } else {
+    panels = render_plot(full);
+    caption =
+        "No zoom: the safer half of the configurations and every "
+        "hybrid-score configuration already span half the safety axis.";
+  }
+  if (stats.resamples > 0) {
+    panels += best_chart(robot.robot, stats);
+    caption += " Bootstrap over " + std::to_string(stats.scenarios) +
+               " scenarios, " + std::to_string(stats.resamples) +
+               " resamples; P(no method qualifies) " + stat(stats.p_no_method) +
+               ".";
+  }
+  return "<figure class=\"model\" id=\"model-" + escape(robot.robot) +
+         "\"><div class=\"panels\">" + panels + "</div><figcaption>" +
+         escape(caption) + "</figcaption></figure>";
 }
 
 std::string score_cell(const std::optional<double>& v, Rank rank,
-                       const std::string& tooltip) {
+                       const std::string& tooltip,
+                       const MethodUncertainty* stats) {
   const char* cls = rank == Rank::kBest     ? " class=\"best\""
                     : rank == Rank::kSecond ? " class=\"second\""
                                             : "";
-  return std::string("<td") + cls + " title=\"" + escape(tooltip) + "\">" +
-         (v ? num(*v, 3) : "null") + "</td>";
+  std::string out = std::string("<td") + cls;
+  std::string body =
+      "<span class=\"v\">" + (v ? stat(*v) : std::string("null")) + "</span>";
+  std::string tip = tooltip;
+  if (stats != nullptr) {
+    out += " data-p-best=\"" + num(stats->p_best, 6) + "\" data-p-null=\"" +
+           num(stats->p_null, 6) + "\"";
+    if (v && stats->score_interval) {
+      out += " data-lo=\"" + num(stats->score_interval->lo, 6) +
+             "\" data-hi=\"" + num(stats->score_interval->hi, 6) + "\"";
+      body += " <span class=\"ci\">" + interval_text(*stats->score_interval) +
+              "</span>";
+    }
+    body += "<span class=\"pbest\">P(best) " + stat(stats->p_best) + "</span>";
+    if (!tip.empty()) tip += "\n";
+    tip += "P(null) " + stat(stats->p_null);
+    if (stats->held_out_efficiency)
+      tip += "; held-out score " + stat(*stats->held_out_efficiency) +
+             " (chosen on half of the scenarios, scored on the other)";
+  }
+  return out + " title=\"" + escape(tip) + "\">" + body + "</td>";
 }
 
-// Methods as rows and models as columns, like the paper's Table I.
+// Methods as rows and models as columns, like the paper's Table I; with
+// `stats` (the kBis rule only: that is what the bootstrap resamples), each
+// score has its interval and P(best).
 std::string score_table_html(const bis::v1::ResultFile& result,
                              const std::vector<RobotAnalysis>& robots,
+                             const std::vector<ModelUncertainty>* stats,
                              HybridRule rule, const std::string& id) {
   const ScoreTable table = hybrid_score_table(robots, rule);
   const auto ranks = rank_table(table);
@@ -127,7 +332,11 @@ std::string score_table_html(const bis::v1::ResultFile& result,
         if (m.controller_label == method && s.value)
           tooltip = result.configurations(s.configuration).id();
       }
-      out += score_cell(table.scores[r][c], ranks[r][c], tooltip);
+      const MethodUncertainty* u =
+          stats != nullptr && r < stats->size() && (*stats)[r].resamples > 0
+              ? find_method((*stats)[r], method)
+              : nullptr;
+      out += score_cell(table.scores[r][c], ranks[r][c], tooltip, u);
     }
     out += "</tr>";
   }
@@ -145,6 +354,7 @@ std::string profile_plot(const ReportData& data, const std::string& id,
   plot.y_label = y_label;
   plot.width = 600;
   plot.height = 320;
+  double end = 0;
   for (const auto& t : data.episodes) {
     const auto& trace = t.episode.trace();
     const auto& column = rate ? trace.distance_rate() : trace.distance();
@@ -155,9 +365,16 @@ std::string profile_plot(const ReportData& data, const std::string& id,
              .width = 1.6};
     for (int f = 0; f < column.size(); ++f)
       s.data.emplace_back(f * data.frame_period, column[f]);
+    // The episode lasts its frames times the period; an axis rounded up to
+    // the next tick would draw time that was never simulated.
+    const int frames = trace.frame_count() > 0
+                           ? static_cast<int>(trace.frame_count())
+                           : column.size();
+    end = std::max(end, frames * data.frame_period);
     plot.series.push_back(std::move(s));
     plot.legend.push_back({t.method, method_color(t.method)});
   }
+  if (end > 0) plot.x_range = std::pair{0.0, end};
   return render_plot(plot);
 }
 
@@ -284,22 +501,55 @@ std::string report_html(const bis::v1::ResultFile& result,
          " scenarios; commit " + escape(result.provenance().git_commit()) +
          ", " + escape(result.provenance().started_at()) + "</p>\n";
 
+  const int resamples = data.uncertainty_options.resamples;
+  const std::string level = num(100 * data.uncertainty_options.level, 1) + "%";
   out +=
       "<h2>Trade-off between safety and efficiency</h2>"
-      "<p class=\"meta\">Each faint dot is one configuration (mean over "
-      "its episodes), the bold line the method's upper-right frontier, "
-      "the diamond its hybrid-score configuration.</p>"
-      "<div class=\"figures\" id=\"tradeoff\">";
-  for (const auto& robot : data.robots) out += tradeoff_plot(result, robot);
+      "<p class=\"meta\">In the first panel each faint dot is one "
+      "configuration (mean "
+      "over its episodes), the bold line the method's upper-right frontier, "
+      "the diamond its hybrid-score configuration. The vertical bar through "
+      "a diamond is the " +
+      level +
+      " bootstrap interval of the hybrid score: the scenarios resampled "
+      "with replacement " +
+      std::to_string(resamples) +
+      " times (each with its replications, the same resample for every "
+      "configuration of the model), from the " +
+      num(50 * (1 - data.uncertainty_options.level), 2) + "th to the " +
+      num(50 * (1 + data.uncertainty_options.level), 2) +
+      "th percentile over the resamples in which the score is not null; the "
+      "configuration that wins may differ "
+      "between resamples. The second panel magnifies the shaded band of the "
+      "first on a linear axis with the same efficiency scale: safety from "
+      "0 down to the lower of the configurations' median safety and the "
+      "least safe hybrid-score configuration, plus 5%, rounded to two "
+      "significant digits (no zoom when that spans more than half the "
+      "axis). The bar chart: P(best), the fraction of resamples in which "
+      "the method's hybrid score is the model's highest (ties split), and "
+      "under it, thin and grey, P(null), the fraction in which it is null; "
+      "with 'no method' (every score null) the P(best) bars "
+      "sum to 1.</p><div id=\"tradeoff\">";
+  for (size_t i = 0; i < data.robots.size(); ++i)
+    out += model_figure(
+        result, data.robots[i],
+        i < data.uncertainty.size() ? data.uncertainty[i] : ModelUncertainty{});
   out += "</div>\n";
 
   out +=
       "<h2>Hybrid scores</h2><p class=\"meta\">Largest mean efficiency "
-      "with fewer than 0.05 collisions per episode (best bold, second "
-      "underlined; hover for the configuration).</p>";
-  out += score_table_html(result, data.robots, HybridRule::kBis, "scores-bis");
-  out += "<p class=\"meta\">Strict variant: no collision at all.</p>";
-  out += score_table_html(result, data.robots, HybridRule::kStrict,
+      "with fewer than 0.05 collisions per episode, its " +
+      level +
+      " bootstrap interval (as in the figures) and P(best) under it (best "
+      "point estimate bold, second underlined; hover for the configuration, "
+      "P(null) and the held-out score: the configuration chosen on half of "
+      "the scenarios and scored on the other half).</p>";
+  out += score_table_html(result, data.robots, &data.uncertainty,
+                          HybridRule::kBis, "scores-bis");
+  out +=
+      "<p class=\"meta\">Strict variant: no collision at all (no interval: "
+      "the bootstrap is of the rule above).</p>";
+  out += score_table_html(result, data.robots, nullptr, HybridRule::kStrict,
                           "scores-strict");
 
   if (!data.episodes.empty()) {

@@ -15,11 +15,15 @@ namespace bis::host {
 /// palette by a hash of the label.
 std::string method_color(const std::string& label);
 
-/// The page: the trade-off plot of every robot model (each method's
+/// The page: per robot model the trade-off plot (each method's
 /// configurations faint, its frontier bold, its hybrid-score configuration
-/// marked), the hybrid-score tables, the distance and relative-speed
-/// profiles of the traced episodes, the top views of the first two side by
-/// side and the phase graphs, then the notes.
+/// marked with the score's bootstrap interval as a vertical bar), a zoomed
+/// panel over the safer half of the configurations and every hybrid-score
+/// configuration, and the chart of each method's P(best) and P(null); the
+/// hybrid-score tables with intervals and P(best); the distance and
+/// relative-speed profiles of the traced episodes over the episode's
+/// length, the top views of the first two side by side and the phase
+/// graphs, then the notes. Draws only: every statistic comes from `data`.
 std::string report_html(const bis::v1::ResultFile& result,
                         const ReportData& data);
 

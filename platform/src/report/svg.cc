@@ -45,6 +45,16 @@ std::string num(double value, int decimals) {
   return s;
 }
 
+std::string fixed(double value, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", decimals, value);
+  std::string s(buf);
+  // "-0.00" reads as a negative number that is not there.
+  if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-')
+    s.erase(0, 1);
+  return s;
+}
+
 std::string line(double x1, double y1, double x2, double y2,
                  std::string_view attrs) {
   return "<line x1=\"" + num(x1) + "\" y1=\"" + num(y1) + "\" x2=\"" + num(x2) +

@@ -19,6 +19,12 @@ std::string escape(std::string_view text);
 /// values print as 0 so a stray NaN cannot break the document.
 std::string num(double value, int decimals = 2);
 
+/// `value` with exactly `decimals` decimals ("0.50", "7.10"): for printed
+/// statistics, whose precision should not vary from one entry to the next.
+/// Non-finite values print as "nan" or "inf" (they are data, not
+/// coordinates).
+std::string fixed(double value, int decimals = 2);
+
 /// Screen points of a polyline.
 using Points = std::vector<std::pair<double, double>>;
 
