@@ -13,8 +13,7 @@ namespace {
 
 // Splits one CSV line; the reference tables hold no quoted fields, and a
 // quote is refused rather than misread.
-std::vector<std::string> split_csv(std::string line,
-                                   const std::string& where) {
+std::vector<std::string> split_csv(std::string line, const std::string& where) {
   if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF files
   if (line.find('"') != std::string::npos)
     throw FileError(where + ": expected unquoted fields");
