@@ -33,15 +33,18 @@ TEST(Fidelity, TableOneExperimentAgreesWithTheOriginalPerConfiguration) {
   ASSERT_EQ(reference.size(), 943u);
   const auto agreement = compare_with_reference(result, reference);
   ASSERT_EQ(agreement.size(), 20u);  // 4 models x 5 methods
+  // noise: the mean |difference| noise alone would give (from our
+  // replications); differences well above it are systematic.
   std::printf(
-      "model     method matched |d eff| |d coll| bias eff bias coll "
+      "model     method matched |d eff| (noise) |d coll| (noise) bias eff "
       "bias coll (top quarter) spearman\n");
   for (const auto& a : agreement) {
-    std::printf("%-9s %-6s %7d %7.3f %8.3f %8.3f %9.3f %23.3f %8.3f\n",
-                a.robot.c_str(), a.controller.c_str(), a.matched,
-                a.efficiency_mad, a.collisions_mad, a.efficiency_bias,
-                a.collisions_bias, a.collisions_bias_aggressive,
-                a.efficiency_spearman);
+    std::printf(
+        "%-9s %-6s %7d %7.3f %7.3f %8.3f %7.3f %8.3f %9.3f %13.3f %8.3f\n",
+        a.robot.c_str(), a.controller.c_str(), a.matched, a.efficiency_mad,
+        a.efficiency_noise, a.collisions_mad, a.collisions_noise,
+        a.efficiency_bias, a.collisions_bias, a.collisions_bias_aggressive,
+        a.efficiency_spearman);
     EXPECT_EQ(a.only_reference, 0) << a.robot << "/" << a.controller;
     // bfm: the original's table came from an older revision of its barrier
     // code than the released one we reproduce (docs/results.md has its

@@ -11,6 +11,7 @@
 
 #include "host/result_fixture.hpp"
 #include "io/proto_io.h"
+#include "run/run_plan.h"
 
 namespace bis::host {
 namespace {
@@ -43,6 +44,40 @@ TEST(ReferenceComparison, MatchesConfigurationsByTheirParameters) {
   EXPECT_DOUBLE_EQ(a[0].efficiency_mad, std::abs(agg.efficiency() - 10.5));
   EXPECT_DOUBLE_EQ(a[0].efficiency_bias, agg.efficiency() - 10.5);
   EXPECT_DOUBLE_EQ(a[0].collisions_bias, agg.collisions());
+}
+
+// The noise estimate from replications: two runs with mean efficiency 4 and
+// 6 (variance 2 of a one-run mean), compared with a one-run reference:
+// E|d| = sqrt(2 / pi) sqrt(2 (1 + 1/2)).
+TEST(ReferenceComparison, NoiseFloorComesFromTheReplications) {
+  bis::v1::ResultFile r;
+  r.set_replications(2);
+  r.add_scenarios("s0");
+  r.add_scenarios("s1");
+  auto* c = r.add_configurations();
+  c->set_id("ball3d/ssa{d_min=2}");
+  c->set_robot("ball3d");
+  c->set_controller("ssa");
+  auto* p = c->add_controller_params();
+  p->set_name("d_min");
+  p->set_value(2);
+  const double efficiency[2][2] = {{3, 5}, {5, 7}};  // [scenario][rep]
+  for (int s = 0; s < 2; ++s)
+    for (int rep = 0; rep < 2; ++rep) {
+      auto* e = r.add_episodes();
+      e->set_scenario(r.scenarios(s));
+      e->set_replication(rep);
+      e->set_status(bis::v1::Episode::OK);
+      e->mutable_metrics()->set_efficiency(efficiency[s][rep]);
+    }
+  compute_aggregates(&r);
+  const auto a = compare_with_reference(
+      r, {{"ball3d", "ssa", {{"d_min", 2}}, 5.0, 0.0, 0}});
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_NEAR(a[0].efficiency_noise, std::sqrt(2.0 / M_PI) * std::sqrt(3.0),
+              1e-12);
+  EXPECT_EQ(a[0].collisions_noise, 0.0);
+  EXPECT_EQ(a[0].efficiency_mad, 0.0);  // mean 5 both
 }
 
 TEST(ReferenceComparison, ReaderNamesTheLineAndColumnOfBadCells) {

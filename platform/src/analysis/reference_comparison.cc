@@ -140,9 +140,44 @@ std::vector<MethodAgreement> compare_with_reference(
     }
     return true;
   };
+  // Per configuration and replication: sums of efficiency and collisions
+  // over its OK episodes and their count, for the noise estimate.
+  const int reps = static_cast<int>(std::max(1u, result.replications()));
+  struct RunSums {
+    double efficiency = 0, collisions = 0;
+    int episodes = 0;
+  };
+  std::vector<std::vector<RunSums>> runs(result.configurations_size(),
+                                         std::vector<RunSums>(reps));
+  for (const auto& e : result.episodes()) {
+    if (e.status() != bis::v1::Episode::OK ||
+        e.configuration() >= runs.size() ||
+        e.replication() >= static_cast<uint32_t>(reps))
+      continue;
+    RunSums& r = runs[e.configuration()][e.replication()];
+    r.efficiency += e.metrics().efficiency();
+    r.collisions += e.metrics().collisions();
+    ++r.episodes;
+  }
+  // E|d| for noise alone (see MethodAgreement::efficiency_noise).
+  auto noise = [&](int c, bool efficiency) {
+    if (reps < 2) return 0.0;
+    std::vector<double> means;
+    for (const auto& r : runs[c])
+      if (r.episodes > 0)
+        means.push_back((efficiency ? r.efficiency : r.collisions) /
+                        r.episodes);
+    if (means.size() < 2) return 0.0;
+    const double n = static_cast<double>(means.size());
+    const double mean = std::accumulate(means.begin(), means.end(), 0.0) / n;
+    double ss = 0;
+    for (double m : means) ss += (m - mean) * (m - mean);
+    const double one_run_var = ss / (n - 1);
+    return std::sqrt(2.0 / M_PI) * std::sqrt(one_run_var * (1.0 + 1.0 / n));
+  };
   struct Pairs {
     MethodAgreement agreement;
-    std::vector<double> ours_e, ref_e, ours_c, ref_c;
+    std::vector<double> ours_e, ref_e, ours_c, ref_c, noise_e, noise_c;
   };
   std::vector<Pairs> methods;
   for (const auto& row : reference) {
@@ -157,10 +192,13 @@ std::vector<MethodAgreement> compare_with_reference(
       it->agreement.controller = row.controller;
     }
     const bis::v1::Aggregate* found = nullptr;
+    int found_index = -1;
     for (int c = 0; c < result.configurations_size() && !found; ++c)
       if (aggregate_of[c] && aggregate_of[c]->episodes() > 0 &&
-          matches(result.configurations(c), row))
+          matches(result.configurations(c), row)) {
         found = aggregate_of[c];
+        found_index = c;
+      }
     if (found == nullptr) {
       ++it->agreement.only_reference;
       continue;
@@ -169,6 +207,8 @@ std::vector<MethodAgreement> compare_with_reference(
     it->ref_e.push_back(row.efficiency);
     it->ours_c.push_back(found->mean().collisions());
     it->ref_c.push_back(row.collisions);
+    it->noise_e.push_back(noise(found_index, true));
+    it->noise_c.push_back(noise(found_index, false));
   }
   std::vector<MethodAgreement> out;
   for (auto& m : methods) {
@@ -180,6 +220,8 @@ std::vector<MethodAgreement> compare_with_reference(
       a.collisions_mad += std::abs(m.ours_c[i] - m.ref_c[i]) / n;
       a.efficiency_bias += (m.ours_e[i] - m.ref_e[i]) / n;
       a.collisions_bias += (m.ours_c[i] - m.ref_c[i]) / n;
+      a.efficiency_noise += m.noise_e[i] / n;
+      a.collisions_noise += m.noise_c[i] / n;
     }
     a.efficiency_spearman = spearman(m.ours_e, m.ref_e);
     if (n > 0) {

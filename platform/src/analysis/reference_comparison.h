@@ -47,6 +47,14 @@ struct MethodAgreement {
   /// collide most in the reference (at least one): whether our counts run
   /// below the reference's where collisions are frequent.
   double collisions_bias_aggressive = 0;
+  /// The mean |difference| that noise alone would give, from our own
+  /// replications: a configuration's one-run mean varies across its
+  /// replications with variance s^2, the reference is one run and ours the
+  /// mean of R, so d ~ N(0, s^2 (1 + 1/R)) and E|d| = sqrt(2 / pi) sd(d);
+  /// averaged over the matched configurations. 0 with fewer than two
+  /// replications. Differences well above it are systematic.
+  double efficiency_noise = 0;
+  double collisions_noise = 0;
 };
 
 /// Matches the configurations of `result` (by robot, controller name and
