@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "controllers/bfm/bfm.hpp"
+#include "controllers/hand_frame.hpp"
 #include "controllers/random_inputs.hpp"
 #include "robots/ball2d/ball2d.hpp"
 #include "support/control_input_storage.hpp"
@@ -13,18 +14,6 @@
 
 namespace bis::testing {
 namespace {
-
-// Ball at p = (0, 0), v = (1, 0), u0 = (1, 0.5), a static obstacle at
-// (obstacle_x, 0) (see hand_example_test.cc for the arithmetic).
-void build_frame(ControlInputStorage& s, double obstacle_x) {
-  const Params params(robots::Ball2d::kParams,
-                      detail::param_count<robots::Ball2d>(), nullptr, 0);
-  const robots::Ball2d model(params);
-  robots::Ball2d::State x(0, 0, 1, 0);
-  fill_dynamics(model, x, robots::Ball2d::Control(1, 0.5), s);
-  add_model_pair(model, x, Vec3(obstacle_x, 0, 0), Vec3::Zero(), Vec3::Zero(),
-                 s);
-}
 
 ControlResult run_bfm(ControlInputStorage& s, ParamList params) {
   return run_controller(controller_table<controllers::Bfm>(), params, s);
@@ -35,7 +24,7 @@ TEST(controllers_bis_double_reference, BindingConstraintProjectsTwiceU0) {
   // 0.5 u_x <= -1 * 2 - 1, u_x <= -6. 2 u0 = (2, 1) violates it; its
   // projection is (-6, 1) (the paper's projection of u0 gives (-6, 0.5)).
   ControlInputStorage s(4, 2);
-  build_frame(s, 1.5);
+  build_hand_frame(s, 1.5);
   const ControlResult paper = run_bfm(s, {});
   EXPECT_NEAR(paper.u[0], -6, 1e-12);
   EXPECT_NEAR(paper.u[1], 0.5, 1e-12);
@@ -58,7 +47,7 @@ TEST(controllers_bis_double_reference, SlackConstraintReturnsTwiceU0) {
   // 11 holds at 2 u0 = (2, 1), which comes back exactly: an intervention
   // (u != u0) although the constraint is slack.
   ControlInputStorage s(4, 2);
-  build_frame(s, 10.0);
+  build_hand_frame(s, 10.0);
   const ControlResult paper = run_bfm(s, {});
   EXPECT_EQ(paper.u, s.u0);
   EXPECT_EQ(paper.intervened, 0);
@@ -74,7 +63,7 @@ TEST(controllers_bis_double_reference, InfeasibleKeepsU0) {
   // With g = 0 the constraint reads 0 <= -gamma h - L_f = -3: no u meets it.
   // BIS keeps u = u0 where its solver fails (not 2 u0).
   ControlInputStorage s(4, 2);
-  build_frame(s, 1.5);
+  build_hand_frame(s, 1.5);
   s.g.setZero();
   const ControlResult r = run_bfm(s, {{"bis_double_reference", 1}});
   ASSERT_EQ(r.status, BIS_STATUS_OK) << r.message;

@@ -26,6 +26,7 @@
 #include <gtest/gtest.h>
 
 #include "controllers/bfm/bfm.hpp"
+#include "controllers/hand_frame.hpp"
 #include "controllers/none/none.hpp"
 #include "controllers/pfm/pfm.hpp"
 #include "controllers/sma/sma.hpp"
@@ -39,16 +40,6 @@
 namespace bis::testing {
 namespace {
 
-void build_frame(ControlInputStorage& s, double obstacle_x) {
-  const Params params(robots::Ball2d::kParams,
-                      detail::param_count<robots::Ball2d>(), nullptr, 0);
-  const robots::Ball2d model(params);
-  robots::Ball2d::State x(0, 0, 1, 0);
-  fill_dynamics(model, x, robots::Ball2d::Control(1, 0.5), s);
-  add_model_pair(model, x, Vec3(obstacle_x, 0, 0), Vec3::Zero(), Vec3::Zero(),
-                 s);
-}
-
 void expect_u(const ControlResult& r, double ux, double uy) {
   ASSERT_EQ(r.status, BIS_STATUS_OK) << r.message;
   EXPECT_NEAR(r.u[0], ux, 1e-12);
@@ -57,7 +48,7 @@ void expect_u(const ControlResult& r, double ux, double uy) {
 
 TEST(controllers_hand_example, Ball2dFrame) {
   ControlInputStorage s(4, 2);
-  build_frame(s, 1.5);
+  build_hand_frame(s, 1.5);
   const ControlResult none =
       run_controller(controller_table<controllers::None>(), {}, s);
   expect_u(none, 1, 0.5);
@@ -91,7 +82,7 @@ TEST(controllers_hand_example, Ball2dFrame) {
 
 TEST(controllers_hand_example, Ball2dFarAwayLeavesU0) {
   ControlInputStorage s(4, 2);
-  build_frame(s, 10.0);
+  build_hand_frame(s, 10.0);
   for (const bis_controller_plugin* p :
        {controller_table<controllers::Pfm>(),
         controller_table<controllers::Sma>(),
@@ -112,7 +103,7 @@ TEST(controllers_hand_example, BisMarginsMoveTheGateAndTheBound) {
   // bound -eta - 0.5: L_g = (2, 0), L_f = dphi/dc_r . v = 10 (dphi/dc_r =
   // -2 p_rel = (10, 0)), so 2 u_x <= -400.5 - 10 -> u_x = -205.25.
   ControlInputStorage s(4, 2);
-  build_frame(s, 5.0);
+  build_hand_frame(s, 5.0);
   const ControlResult plain =
       run_controller(controller_table<controllers::Ssa>(), {{"eta", 400}}, s);
   expect_u(plain, 1, 0.5);
@@ -127,7 +118,7 @@ TEST(controllers_hand_example, BisMarginsMoveTheGateAndTheBound) {
 TEST(controllers_hand_example, BoundedSsaSolvesTheBoxQp) {
   // ssa's half-space u_x <= -6.5 against ball2d's box |u_i| <= 4: infeasible.
   ControlInputStorage s(4, 2);
-  build_frame(s, 1.5);
+  build_hand_frame(s, 1.5);
   const ControlResult clipped =
       run_controller(controller_table<controllers::Ssa>(), {{"bounded", 1}}, s);
   ASSERT_EQ(clipped.status, BIS_STATUS_OK);

@@ -64,6 +64,32 @@ std::string tick_label(double v, double step) {
   return num(v, std::max(0, decimals));
 }
 
+// The x axis of a frame at (left, top) of pw x ph: line, grid, ticks, labels
+// and the axis label near the bottom of a figure `height` tall; `sx` maps a
+// value to pixels. Its data range [lo, hi] is recorded for the tests.
+template <class ToPixels>
+std::string x_axis(const std::vector<double>& ticks, double step, double lo,
+                   double hi, double left, double top, double pw, double ph,
+                   double height, const ToPixels& sx,
+                   const std::string& label) {
+  std::string out = "<g class=\"axis x\" data-ticks=\"" +
+                    std::to_string(ticks.size()) + "\" data-min=\"" +
+                    num(lo, 6) + "\" data-max=\"" + num(hi, 6) +
+                    "\" font-size=\"11\">";
+  out += svg::line(left, top + ph, left + pw, top + ph, "stroke=\"#333\"");
+  for (const double v : ticks) {
+    out += svg::line(sx(v), top, sx(v), top + ph,
+                     "class=\"grid\" stroke=\"#eee\"");
+    out += svg::line(sx(v), top + ph, sx(v), top + ph + 4, "stroke=\"#333\"");
+    out += svg::text(sx(v), top + ph + 16, tick_label(v, step),
+                     "class=\"tick\" text-anchor=\"middle\"");
+  }
+  out += svg::text(left + pw / 2, height - 8, label,
+                   "class=\"axis-label\" text-anchor=\"middle\" "
+                   "font-size=\"12\"");
+  return out + "</g>";
+}
+
 std::string swatch(const LegendItem& item, double x, double y) {
   const std::string fill = "fill=\"" + svg::escape(item.color) +
                            "\" fill-opacity=\"" + num(item.opacity) + "\"";
@@ -138,21 +164,9 @@ std::string render_plot(const Plot& plot) {
   const auto xt = nice_ticks(x0, x1, 7), yt = nice_ticks(y0, y1, 6);
   const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1;
   const double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;
-  out += "<g class=\"axis x\" data-ticks=\"" + std::to_string(xt.size()) +
-         "\" data-min=\"" + num(x0, 6) + "\" data-max=\"" + num(x1, 6) +
-         "\" font-size=\"11\">";
-  out += svg::line(kLeft, kTop + ph, kLeft + pw, kTop + ph, "stroke=\"#333\"");
-  for (const double v : xt) {
-    out += svg::line(sx(v), kTop, sx(v), kTop + ph,
-                     "class=\"grid\" stroke=\"#eee\"");
-    out += svg::line(sx(v), kTop + ph, sx(v), kTop + ph + 4, "stroke=\"#333\"");
-    out += svg::text(sx(v), kTop + ph + 16, tick_label(v, xstep),
-                     "class=\"tick\" text-anchor=\"middle\"");
-  }
-  out += svg::text(kLeft + pw / 2, plot.height - 8, plot.x_label,
-                   "class=\"axis-label\" text-anchor=\"middle\" "
-                   "font-size=\"12\"");
-  out += "</g><g class=\"axis y\" data-ticks=\"" + std::to_string(yt.size()) +
+  out += x_axis(xt, xstep, x0, x1, kLeft, kTop, pw, ph, plot.height, sx,
+                plot.x_label);
+  out += "<g class=\"axis y\" data-ticks=\"" + std::to_string(yt.size()) +
          "\" data-min=\"" + num(y0, 6) + "\" data-max=\"" + num(y1, 6) +
          "\" font-size=\"11\">";
   out += svg::line(kLeft, kTop, kLeft, kTop + ph, "stroke=\"#333\"");
@@ -310,22 +324,8 @@ std::string render_bar_chart(const BarChart& chart) {
                    "class=\"frame\" fill=\"#fff\" stroke=\"#999\"");
   const auto ticks = nice_ticks(0, x_max, 4);
   const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1;
-  out += "<g class=\"axis x\" data-ticks=\"" + std::to_string(ticks.size()) +
-         "\" data-min=\"0\" data-max=\"" + num(x_max, 6) +
-         "\" font-size=\"11\">";
-  out += svg::line(kLabelWidth, top + ph, kLabelWidth + pw, top + ph,
-                   "stroke=\"#333\"");
-  for (const double v : ticks) {
-    out += svg::line(sx(v), top, sx(v), top + ph,
-                     "class=\"grid\" stroke=\"#eee\"");
-    out += svg::line(sx(v), top + ph, sx(v), top + ph + 4, "stroke=\"#333\"");
-    out += svg::text(sx(v), top + ph + 16, tick_label(v, step),
-                     "class=\"tick\" text-anchor=\"middle\"");
-  }
-  out += svg::text(kLabelWidth + pw / 2, height - 8, chart.x_label,
-                   "class=\"axis-label\" text-anchor=\"middle\" "
-                   "font-size=\"12\"");
-  out += "</g>";
+  out += x_axis(ticks, step, 0, x_max, kLabelWidth, top, pw, ph, height, sx,
+                chart.x_label);
 
   for (size_t i = 0; i < chart.rows.size(); ++i) {
     const BarRow& row = chart.rows[i];
