@@ -63,6 +63,23 @@ TEST(Cli, UnknownFlagAndCommand) {
   EXPECT_EQ(last_line(r.output), "bis: unknown command 'rn' (see bis --help)");
 }
 
+// A file that exists but is not a regular file is read, not called
+// missing: /dev/null is an empty experiment.
+TEST(Cli, DevNullIsReadAsAnEmptyExperiment) {
+  const std::string out = std::string(BIS_TEST_SCRATCH) + "/devnull.binpb";
+  const auto r = run_bis("sweep --experiment=/dev/null --out=" + out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output,
+            "bis sweep: /dev/null: robots: expected at least one robot "
+            "model\n");
+  const auto folder =
+      run_bis("sweep --experiment=" + std::string(BIS_SOURCE_DIR) +
+              "/scenarios --out=" + out);
+  EXPECT_EQ(folder.exit_code, 2);
+  EXPECT_EQ(folder.output, "bis sweep: " + std::string(BIS_SOURCE_DIR) +
+                               "/scenarios: is a folder, expected a file\n");
+}
+
 TEST(Cli, RunTwiceGivesIdenticalContent) {
   const std::string dir = scratch_dir("cli_run_twice");
   for (const char* name : {"a", "b"}) {

@@ -192,6 +192,20 @@ TEST(Mpi, RanksOnLocalhostGiveTheSingleProcessResult) {
   }
 }
 
+// Replications travel through the ranks too: two ranks give the committed
+// golden result of a replicated experiment, at zero tolerance.
+TEST(Mpi, ReplicatedSweepGivesItsGoldenResult) {
+  const std::string dir = scratch_dir("mpi_replicated");
+  const std::string out = dir + "/modes_bis.binpb";
+  const auto r = mpirun(2, "sweep --experiment=" + std::string(BIS_SOURCE_DIR) +
+                               "/tests/fixtures/experiments/"
+                               "modes_bis.experiment --quiet --jobs=1 --out=" +
+                               out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_same_result(
+      std::string(BIS_SOURCE_DIR) + "/results/golden/modes_bis.binpb", out);
+}
+
 TEST(Mpi, AFaultyPluginFailsOnlyItsOwnEpisodesAcrossRanks) {
   const std::string dir = scratch_dir("mpi_faults");
   const std::string experiment = dir + "/faults.experiment";

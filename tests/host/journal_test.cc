@@ -84,12 +84,12 @@ TEST(Journal, ResumeKeepsIntactRecordsAndDropsATornTail) {
 }
 
 // An experiment over the smoke scenarios with a controller that takes
-// 100 ms per episode, so the sweep is still running when it is killed; two
+// 100 ms per episode, so the sweep is still running when it is killed; four
 // replications, so resuming must restore replication indices too.
 std::string slow_experiment(const std::string& dir) {
   const std::string path = dir + "/slow.experiment";
   std::ofstream out(path);
-  out << "name: \"slow\"\nreplications: 2\nscenarios: \"" << BIS_SOURCE_DIR
+  out << "name: \"slow\"\nreplications: 4\nscenarios: \"" << BIS_SOURCE_DIR
       << "/scenarios/smoke\"\n"
       << "robots { plugin: \"ball2d\" }\nrobots { plugin: \"scara\" }\n"
       << "controllers { plugin: \"none\" }\n"
@@ -154,16 +154,16 @@ TEST(Journal, KillNineThenResumeGivesTheUninterruptedResult) {
   const int done = std::stoi(resumed.output.substr(
       at + std::string("resuming from " + journal + ": ").size()));
   EXPECT_GT(done, 0);
-  EXPECT_LT(done, 64);
+  EXPECT_LT(done, 128);
   EXPECT_FALSE(std::filesystem::exists(journal));
   const auto d = run_bis("diff --rtol=0 --atol=0 " + dir + "/ref.binpb " + out);
   EXPECT_EQ(d.exit_code, 0) << d.output;
   bis::v1::ResultFile a, b;
   read_proto(dir + "/ref.binpb", &a);
   read_proto(out, &b);
-  EXPECT_EQ(b.episodes_size(), 64);
-  EXPECT_EQ(a.episodes_size(), 64);
-  EXPECT_EQ(b.replications(), 2u);
+  EXPECT_EQ(b.episodes_size(), 128);
+  EXPECT_EQ(a.episodes_size(), 128);
+  EXPECT_EQ(b.replications(), 4u);
   // And the output now exists: it is not replaced without --force.
   const auto again = run_bis("sweep --resume" + flags + " --out=" + out);
   EXPECT_EQ(again.exit_code, 2);

@@ -55,6 +55,28 @@ TEST(Sweep, SmokeExperimentMatchesTheGoldenResult) {
       << d.output;
 }
 
+// The other world-loop modes, pinned the same way: the interactive human,
+// and the original's data flow (true state, recorded velocity,
+// finite-difference acceleration, look-ahead) with replications.
+TEST(Sweep, OtherModesMatchTheirGoldenResults) {
+  const std::string dir = scratch_dir("sweep_golden_modes");
+  for (const std::string name : {"modes_interactive", "modes_bis"}) {
+    const std::string out = dir + "/" + name + ".binpb";
+    const auto r = run_bis("sweep --experiment=" + std::string(BIS_SOURCE_DIR) +
+                           "/tests/fixtures/experiments/" + name +
+                           ".experiment --quiet --out=" + out);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto d =
+        run_bis("diff --rtol=0 --atol=0 " + std::string(BIS_SOURCE_DIR) +
+                "/results/golden/" + name + ".binpb " + out);
+    EXPECT_EQ(d.exit_code, 0)
+        << name
+        << " no longer reproduces its golden result; if the change is "
+           "intended, regenerate it (see README)\n"
+        << d.output;
+  }
+}
+
 // Three models, a few configurations, four replications on the smoke
 // scenarios; `streams` is the noise_streams option.
 std::string replicated_experiment(const std::string& dir,
