@@ -166,6 +166,80 @@ struct Track {
   bis::v1::ResultFile result;
 };
 
+// Sweeps (or reuses) every track's experiment and stores its result.
+std::vector<Track> sweep_tracks(const std::vector<std::string>& experiments,
+                                const Outputs& out, int jobs) {
+  std::vector<Track> tracks;
+  for (const auto& path : experiments) {
+    Track t;
+    t.experiment = path;
+    host::read_proto(path, &t.spec);
+    if (t.spec.name().empty()) t.spec.set_name(fs::path(path).stem());
+    const fs::path result = out.result_of(t.spec.name());
+    t.result = sweep_experiment(path, FLAGS_plugins, jobs, result.string());
+    store_result(t.result, result);
+    tracks.push_back(std::move(t));
+  }
+  return tracks;
+}
+
+// Sweeps the contender's controllers on every track it has a model of and
+// appends them to the track's result (the stored track results stay the
+// experiments' own).
+void join_contender(const std::string& file, const Outputs& out, int jobs,
+                    std::vector<Track>* tracks) {
+  bis::v1::Experiment c;
+  host::read_proto(file, &c);
+  const std::string name =
+      c.name().empty() ? fs::path(file).stem().string() : c.name();
+  if (c.controllers_size() == 0)
+    throw host::FileError(file + ": controllers: expected at least one");
+  for (auto& t : *tracks) {
+    const auto path = contender_experiment(t.experiment, t.spec, c, name, out);
+    if (!path) continue;
+    const fs::path result = out.folder / (path->stem().string() + ".binpb");
+    const auto extra =
+        sweep_experiment(path->string(), FLAGS_plugins, jobs, result.string());
+    store_result(extra, result);
+    host::append_configurations(&t.result, extra, result.string());
+  }
+}
+
+// Appends a result file of further configurations to the track whose
+// scenarios, replications and options it shares.
+void join_result(const std::string& file, std::vector<Track>* tracks) {
+  bis::v1::ResultFile extra;
+  host::read_proto(file, &extra);
+  for (auto& t : *tracks) {
+    if (!host::incompatibility(t.result, extra).empty()) continue;
+    host::append_configurations(&t.result, extra, file);
+    return;
+  }
+  throw host::FileError(file +
+                        ": scenarios, replications or options: expected "
+                        "those of one of the tracks (" +
+                        std::to_string(tracks->size()) + " experiments)");
+}
+
+// Writes the reports, one per track: `first` for the first, the others
+// beside it as <stem>_<track>.html. Returns their paths.
+std::vector<std::string> write_reports(const std::vector<Track>& tracks,
+                                       const fs::path& first,
+                                       const host::UncertaintyOptions& stats) {
+  std::vector<std::string> reports;
+  for (size_t i = 0; i < tracks.size(); ++i) {
+    const fs::path path =
+        i == 0 ? first
+               : first.parent_path() /
+                     (first.stem().string() + "_" + tracks[i].spec.name() +
+                      first.extension().string());
+    reports.push_back(
+        write_experiment_report(tracks[i].result, tracks[i].experiment.string(),
+                                FLAGS_plugins, path.string(), stats));
+  }
+  return reports;
+}
+
 }  // namespace
 
 int run_leaderboard(const std::vector<std::string>& args) {
@@ -186,54 +260,11 @@ int run_leaderboard(const std::vector<std::string>& args) {
       throw std::invalid_argument("--splits: expected 0 or more");
     const int jobs = jobs_or_cores(FLAGS_jobs);
     const Outputs out = outputs(experiments.size());
-    std::vector<Track> tracks;
-    for (const auto& path : experiments) {
-      Track t;
-      t.experiment = path;
-      host::read_proto(path, &t.spec);
-      if (t.spec.name().empty()) t.spec.set_name(fs::path(path).stem());
-      t.result = sweep_experiment(path, FLAGS_plugins, jobs,
-                                  out.result_of(t.spec.name()).string());
-      store_result(t.result, out.result_of(t.spec.name()));
-      tracks.push_back(std::move(t));
-    }
-    // Contenders join after every track's own result is stored, so the
-    // cached track results stay the experiments' own.
-    if (!FLAGS_contender.empty()) {
-      bis::v1::Experiment c;
-      host::read_proto(FLAGS_contender, &c);
-      const std::string c_name = c.name().empty()
-                                     ? fs::path(FLAGS_contender).stem().string()
-                                     : c.name();
-      if (c.controllers_size() == 0)
-        throw host::FileError(FLAGS_contender +
-                              ": controllers: expected at least one");
-      for (auto& t : tracks) {
-        const auto path =
-            contender_experiment(t.experiment, t.spec, c, c_name, out);
-        if (!path) continue;
-        const fs::path result_path =
-            out.folder / (path->stem().string() + ".binpb");
-        const auto extra = sweep_experiment(path->string(), FLAGS_plugins, jobs,
-                                            result_path.string());
-        store_result(extra, result_path);
-        host::append_configurations(&t.result, extra, result_path.string());
-      }
-    }
-    for (const auto& file : split_commas(FLAGS_contender_results)) {
-      bis::v1::ResultFile extra;
-      host::read_proto(file, &extra);
-      Track* home = nullptr;
-      for (auto& t : tracks)
-        if (host::incompatibility(t.result, extra).empty()) home = &t;
-      if (home == nullptr)
-        throw host::FileError(
-            file +
-            ": scenarios, replications or options: expected those of one "
-            "of the tracks (" +
-            std::to_string(tracks.size()) + " experiments)");
-      host::append_configurations(&home->result, extra, file);
-    }
+    std::vector<Track> tracks = sweep_tracks(experiments, out, jobs);
+    if (!FLAGS_contender.empty())
+      join_contender(FLAGS_contender, out, jobs, &tracks);
+    for (const auto& file : split_commas(FLAGS_contender_results))
+      join_result(file, &tracks);
 
     host::UncertaintyOptions stats;
     stats.resamples = FLAGS_resamples;
@@ -258,22 +289,13 @@ int run_leaderboard(const std::vector<std::string>& args) {
         markdown.parent_path() / (markdown.stem().string() + ".json");
     host::write_text_file(json, host::leaderboard_json(analyses), true);
     std::vector<std::string> reports;
-    if (FLAGS_report != "none") {
-      const fs::path first =
+    if (FLAGS_report != "none")
+      reports = write_reports(
+          tracks,
           FLAGS_report.empty()
               ? markdown.parent_path() / ("report" + suffix + ".html")
-              : fs::path(FLAGS_report);
-      for (size_t i = 0; i < tracks.size(); ++i) {
-        const fs::path path =
-            i == 0 ? first
-                   : first.parent_path() /
-                         (first.stem().string() + "_" + tracks[i].spec.name() +
-                          first.extension().string());
-        reports.push_back(write_experiment_report(
-            tracks[i].result, tracks[i].experiment.string(), FLAGS_plugins,
-            path.string(), stats));
-      }
-    }
+              : fs::path(FLAGS_report),
+          stats);
     std::printf(
         "Hybrid score: the largest mean efficiency over a method's grid among "
         "configurations with < 0.05 collisions per episode; 95%% bootstrap "
