@@ -19,5 +19,6 @@ DEFINE_string(episode_timeout, "60s",
               "Wall-clock limit per episode with --isolate (e.g. 60s, 500ms, "
               "2m); an episode over it is killed and stored as TIMEOUT");
 DEFINE_string(experiment, "",
-              "Experiment file (text format; leaderboard: default the bundled "
-              "paper experiment)");
+              "Experiment file (text format; leaderboard: comma-separated, "
+              "one track each, default the bundled table1 and paper "
+              "experiments)");
