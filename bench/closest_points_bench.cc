@@ -1,10 +1,14 @@
 // Closest-point queries per robot model: FCL (the reference) and the closed
-// forms the host uses for spheres and capsules, for one obstacle centre
-// against all of the model's bodies at its initial state.
+// forms the host uses, for one obstacle centre against all of the model's
+// bodies at its initial state. closest_points/<robot>/<method> is the legacy
+// sphere of radius 0 (the human); .../<method>/capsule and .../box are the
+// obstacle shapes (a vertical pillar and a turned box, as the generator
+// draws them).
 #include <benchmark/benchmark.h>
 
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "geometry/closest_points.h"
@@ -20,7 +24,7 @@ PluginRegistry& registry() {
 }
 
 void closest_points(benchmark::State& state, const std::string& robot,
-                    ClosestPointMethod method) {
+                    ClosestPointMethod method, const ObstacleShape& shape) {
   RobotModel model(registry().get(robot, BIS_KIND_ROBOT), ParamSet());
   const auto n = model.description().body_count;
   std::vector<bis_body> bodies(n);
@@ -29,7 +33,7 @@ void closest_points(benchmark::State& state, const std::string& robot,
   model.initial_state(x.data());
   model.bodies(bodies.data());
   model.body_poses(x.data(), poses.data());
-  const ClosestPointQuery query(bodies, poses, 0.0, method);
+  const ClosestPointQuery query(bodies, poses, shape, method);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-6.0, 6.0);
   std::vector<Eigen::Vector3d> centers(64);
@@ -45,18 +49,25 @@ void closest_points(benchmark::State& state, const std::string& robot,
 }
 
 const int registered = [] {
-  for (const char* robot :
-       {"ball2d", "ball3d", "unicycle", "scara", "arm4dof"}) {
-    benchmark::RegisterBenchmark(
-        (std::string("closest_points/") + robot + "/fcl").c_str(),
-        [r = std::string(robot)](benchmark::State& s) {
-          closest_points(s, r, ClosestPointMethod::kFcl);
-        });
-    benchmark::RegisterBenchmark(
-        (std::string("closest_points/") + robot + "/closed_form").c_str(),
-        [r = std::string(robot)](benchmark::State& s) {
-          closest_points(s, r, ClosestPointMethod::kClosedForm);
-        });
+  const std::pair<const char*, ClosestPointMethod> methods[] = {
+      {"fcl", ClosestPointMethod::kFcl},
+      {"closed_form", ClosestPointMethod::kClosedForm}};
+  const std::pair<const char*, ObstacleShape> shapes[] = {
+      {"", ObstacleShape::sphere(0.0)},
+      {"/capsule", ObstacleShape::capsule(0.3, Eigen::Vector3d(0, 0, 1.0))},
+      {"/box", ObstacleShape::box(Eigen::Vector3d(0.4, 0.25, 1.0), 0.5)}};
+  for (const auto& [shape_name, shape] : shapes) {
+    for (const char* robot :
+         {"ball2d", "ball3d", "unicycle", "scara", "arm4dof"}) {
+      for (const auto& [method_name, method] : methods) {
+        benchmark::RegisterBenchmark(
+            (std::string("closest_points/") + robot + "/" + method_name +
+             shape_name)
+                .c_str(),
+            [r = std::string(robot), m = method,
+             o = shape](benchmark::State& s) { closest_points(s, r, m, o); });
+      }
+    }
   }
   return 0;
 }();
