@@ -194,15 +194,22 @@ void join_contender(const std::string& file, const Outputs& out, int jobs,
       c.name().empty() ? fs::path(file).stem().string() : c.name();
   if (c.controllers_size() == 0)
     throw host::FileError(file + ": controllers: expected at least one");
+  int joined = 0;
   for (auto& t : *tracks) {
     const auto path = contender_experiment(t.experiment, t.spec, c, name, out);
     if (!path) continue;
+    ++joined;
     const fs::path result = out.folder / (path->stem().string() + ".binpb");
     const auto extra =
         sweep_experiment(path->string(), FLAGS_plugins, jobs, result.string());
     store_result(extra, result);
     host::append_configurations(&t.result, extra, result.string());
   }
+  if (joined == 0)
+    throw host::FileError(file +
+                          ": robots: expected at least one robot model of a "
+                          "track (plugin and label as in the track's "
+                          "experiment)");
 }
 
 // Appends a result file of further configurations to the track whose

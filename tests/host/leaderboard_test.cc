@@ -220,6 +220,22 @@ TEST(Leaderboard, ATwinOfSssTiesWithItExactly) {
   EXPECT_EQ(model(board.tracks(0), "arm4dof").methods_size(), 2);
   EXPECT_TRUE(fs::exists(dir + "/out/base+twin.experiment"));
   EXPECT_TRUE(fs::exists(dir + "/out/base+twin.binpb"));
+  // A contender for no model of any track is refused, not ignored.
+  const std::string stray = dir + "/stray.experiment";
+  {
+    std::ofstream out(stray);
+    out << "name: \"stray\"\nrobots { plugin: \"ball2d\" }\n"
+        << "controllers { plugin: \"sss\" label: \"sss_twin\" }\n";
+  }
+  const auto refused = run_bis("leaderboard --experiment=" + dir +
+                               "/base.experiment --contender=" + stray +
+                               " --results=" + dir + "/out --report=none");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(
+      refused.output.find(stray + ": robots: expected at least one robot model "
+                                  "of a track"),
+      std::string::npos)
+      << refused.output;
 }
 
 // The out-of-tree example controller (built in-tree from the same source)
