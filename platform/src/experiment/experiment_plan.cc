@@ -98,7 +98,8 @@ RunPlan plan_experiment(const bis::v1::Experiment& e,
       throw LoadError(where + ".plugin: " + err.what());
     }
     for (const auto& a : expand(e.robots(r), where))
-      robots.push_back({p, resolve_params(*p, a, where), e.robots(r).label()});
+      robots.push_back(
+          {p, resolve_params(*p, a, where), e.robots(r).label(), {}});
   }
   for (int c = 0; c < e.controllers_size(); ++c) {
     const std::string where = file + ": controllers[" + std::to_string(c) + "]";

@@ -210,7 +210,10 @@ Table method_table(const ResultFile& result,
     const ModelUncertainty u = analyze_uncertainty(samples, options);
     for (size_t a = 0; a < u.methods.size(); ++a) {
       const MethodUncertainty& m = u.methods[a];
-      std::vector<Cell> row{samples.robot, m.method, optional_cell(m.score)};
+      std::vector<Cell> row;
+      row.push_back(samples.robot);
+      row.push_back(m.method);
+      row.push_back(optional_cell(m.score));
       if (m.score_configuration >= 0) {
         row.push_back(
             configuration_at(result,
