@@ -284,6 +284,31 @@ ClosestPoints ClosestPointQuery::query(const bis_segment* poses,
   return best;
 }
 
+namespace {
+
+// Body i's cores are nearest at sp (on the body's core) and op (on the
+// obstacle's): with the radii taken off, keeps it in `best` when it is
+// nearer than what `best` holds.
+void keep_nearer(size_t i, const Eigen::Vector3d& sp, const Eigen::Vector3d& op,
+                 double body_radius, double obstacle_radius,
+                 ClosestPoints* best) {
+  const Eigen::Vector3d diff = op - sp;  // body towards obstacle
+  const double len = diff.norm();
+  const double distance = len - body_radius - obstacle_radius;
+  if (!(distance < best->distance)) return;
+  best->distance = distance;
+  best->body = static_cast<uint32_t>(i);
+  if (len > 0) {
+    best->robot = sp + diff * (body_radius / len);
+    best->obstacle = op - diff * (obstacle_radius / len);
+  } else {
+    best->robot = sp;
+    best->obstacle = op;
+  }
+}
+
+}  // namespace
+
 ClosestPoints ClosestPointQuery::query_closed_form(
     const bis_segment* poses, const Eigen::Vector3d& center) const {
   ClosestPoints best;
@@ -294,20 +319,7 @@ ClosestPoints ClosestPointQuery::query_closed_form(
         shapes_[i].capsule
             ? segment_point(center, a, Eigen::Vector3d(poses[i].b))
             : a;
-    const Eigen::Vector3d diff = center - sp;  // body towards obstacle
-    const double len = diff.norm();
-    const double distance = len - shapes_[i].radius - obstacle_radius_;
-    if (distance < best.distance) {
-      best.distance = distance;
-      best.body = static_cast<uint32_t>(i);
-      if (len > 0) {
-        best.robot = sp + diff * (shapes_[i].radius / len);
-        best.obstacle = center - diff * (obstacle_radius_ / len);
-      } else {
-        best.robot = sp;
-        best.obstacle = center;
-      }
-    }
+    keep_nearer(i, sp, center, shapes_[i].radius, obstacle_radius_, &best);
   }
   return best;
 }
@@ -329,20 +341,7 @@ ClosestPoints ClosestPointQuery::query_capsule(
       sp = a;
       op = segment_point(a, p2, q2);
     }
-    const Eigen::Vector3d diff = op - sp;  // body towards obstacle
-    const double len = diff.norm();
-    const double distance = len - shapes_[i].radius - obstacle_radius_;
-    if (distance < best.distance) {
-      best.distance = distance;
-      best.body = static_cast<uint32_t>(i);
-      if (len > 0) {
-        best.robot = sp + diff * (shapes_[i].radius / len);
-        best.obstacle = op - diff * (obstacle_radius_ / len);
-      } else {
-        best.robot = sp;
-        best.obstacle = op;
-      }
-    }
+    keep_nearer(i, sp, op, shapes_[i].radius, obstacle_radius_, &best);
   }
   return best;
 }
