@@ -206,6 +206,12 @@ void compare_traces(const Episode& a, const Episode& b,
         if (within_tolerance(x, y, o.rtol, o.atol)) continue;
         va = format_number(x);
         vb = format_number(y);
+      } else if (field->cpp_type() == FieldDescriptor::CPPTYPE_UINT32) {
+        const uint32_t x = refl->GetRepeatedUInt32(a.trace(), field, i);
+        const uint32_t y = refl->GetRepeatedUInt32(b.trace(), field, i);
+        if (x == y) continue;
+        va = std::to_string(x);
+        vb = std::to_string(y);
       } else {
         const bool x = refl->GetRepeatedBool(a.trace(), field, i);
         const bool y = refl->GetRepeatedBool(b.trace(), field, i);
@@ -220,6 +226,57 @@ void compare_traces(const Episode& a, const Episode& b,
       out->add(Difference::Kind::kField, configuration, scenario, name,
                name + ": " + std::to_string(count) + " of " +
                    std::to_string(na) + " values differ (first " + first + ")");
+  }
+}
+
+// The per-entity records of worlds with several humans or obstacles: ids,
+// kinds and hit frames exactly, the numbers with the tolerance.
+void compare_entities(const Episode& a, const Episode& b,
+                      const std::string& configuration, const DiffOptions& o,
+                      Collector* out) {
+  const std::string scenario = run_name(a);
+  if (a.entities_size() != b.entities_size()) {
+    out->add(Difference::Kind::kField, configuration, scenario, "entities",
+             "entities: " + std::to_string(a.entities_size()) + " -> " +
+                 std::to_string(b.entities_size()));
+    return;
+  }
+  for (int k = 0; k < a.entities_size(); ++k) {
+    const bis::v1::EntityResult& ea = a.entities(k);
+    const bis::v1::EntityResult& eb = b.entities(k);
+    const std::string where = "entities[" + std::to_string(k) + "]";
+    auto add = [&](const std::string& field, const std::string& text) {
+      out->add(Difference::Kind::kField, configuration, scenario,
+               where + "." + field, where + "." + field + " " + text);
+    };
+    if (ea.id() != eb.id())
+      add("id", quoted(ea.id()) + " -> " + quoted(eb.id()));
+    if (ea.kind() != eb.kind())
+      add("kind", bis::v1::EntityResult::Kind_Name(ea.kind()) + " -> " +
+                      bis::v1::EntityResult::Kind_Name(eb.kind()));
+    const std::string shape = message_differences(ea.shape(), eb.shape());
+    if (!shape.empty()) add("shape", shape);
+    for (auto [field, x, y] :
+         {std::tuple{"collisions", ea.collisions(), eb.collisions()},
+          std::tuple{"collision_frames", ea.collision_frames(),
+                     eb.collision_frames()},
+          std::tuple{"safety", ea.safety(), eb.safety()},
+          std::tuple{"nearest_distance", ea.nearest_distance(),
+                     eb.nearest_distance()},
+          std::tuple{"critical_frames", ea.critical_frames(),
+                     eb.critical_frames()},
+          std::tuple{"goals", ea.goals(), eb.goals()}}) {
+      if (!within_tolerance(x, y, o.rtol, o.atol))
+        add(field, format_number(x) + " -> " + format_number(y));
+    }
+    const std::vector<uint32_t> ha(ea.hit_frames().begin(),
+                                   ea.hit_frames().end());
+    const std::vector<uint32_t> hb(eb.hit_frames().begin(),
+                                   eb.hit_frames().end());
+    if (ha != hb)
+      add("hit_frames", std::to_string(ha.size()) + " -> " +
+                            std::to_string(hb.size()) + " hits" +
+                            (ha.size() == hb.size() ? ", frames differ" : ""));
   }
 }
 
@@ -243,6 +300,7 @@ void compare_episodes(const Episode& a, const Episode& b,
     out->add(
         Difference::Kind::kField, configuration, scenario, "seed",
         "seed " + std::to_string(a.seed()) + " -> " + std::to_string(b.seed()));
+  compare_entities(a, b, configuration, o, out);
   compare_traces(a, b, configuration, o, out);
 }
 
