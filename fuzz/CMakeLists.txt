@@ -19,8 +19,10 @@ add_library(bis_fuzz_host STATIC
   ${src}/run/worker_pool.cc
   ${src}/scenario/scenario_set.cc
   ${src}/sim/agent.cc
+  ${src}/sim/control_call.cc
   ${src}/sim/episode.cc
-  ${src}/sim/kalman_filter.cc)
+  ${src}/sim/kalman_filter.cc
+  ${src}/sim/world_entity.cc)
 target_include_directories(bis_fuzz_host PUBLIC ${src})
 target_link_libraries(bis_fuzz_host PUBLIC bis::sdk bis_proto
                       Boost::filesystem fcl ${CMAKE_DL_LIBS} Threads::Threads)

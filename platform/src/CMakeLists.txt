@@ -47,8 +47,10 @@ add_library(bis_host STATIC
   scenario/original_import.cc
   scenario/scenario_set.cc
   sim/agent.cc
+  sim/control_call.cc
   sim/episode.cc
   sim/kalman_filter.cc
+  sim/world_entity.cc
   report/plot.cc
   report/replay_page.cc
   report/report_data.cc

@@ -133,6 +133,12 @@ void Controller::compute_control(const bis_control_input& input,
   check(api_.compute_control(handle_, &input, &output, message()),
         "compute_control");
   require_finite(output.u, input.control_dim, plugin(), "compute_control", "u");
+  // The host maps the critical pair back to its human or obstacle.
+  if (output.critical_pair >= input.pair_count)
+    throw PluginCallError("controller '" + std::string(plugin().name()) +
+                          "' compute_control reported critical_pair " +
+                          std::to_string(output.critical_pair) + " of " +
+                          std::to_string(input.pair_count) + " pairs");
 }
 
 AgentPolicy::AgentPolicy(const Plugin& plugin, const ParamSet& params)

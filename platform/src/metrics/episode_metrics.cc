@@ -89,4 +89,13 @@ void EpisodeMetrics::fill(bis::v1::Metrics* out, bool count_human_goals) const {
   out->set_infeasible_frames(infeasible_frames_);
 }
 
+void EpisodeMetrics::fill_pair(int k, bis::v1::EntityResult* out) const {
+  const PairScore& p = pair(k);
+  out->set_collisions(p.collisions);
+  out->set_collision_frames(p.collision_frames);
+  out->set_safety(p.safety);
+  out->set_nearest_distance(p.nearest);
+  for (int f : p.hit_frames) out->add_hit_frames(static_cast<uint32_t>(f));
+}
+
 }  // namespace bis::host

@@ -80,6 +80,10 @@ class EpisodeMetrics {
   /// only when `count_human_goals` (interactive mode).
   void fill(bis::v1::Metrics* out, bool count_human_goals) const;
 
+  /// Writes pair k's metrics (collisions, collision frames, safety, nearest
+  /// distance, hit frames) into its entity record, 0 <= k < pair_count().
+  void fill_pair(int k, bis::v1::EntityResult* out) const;
+
   /// Number of pairs seen so far (1 + the largest k scored).
   int pair_count() const { return static_cast<int>(pairs_.size()); }
   /// The metrics of pair k, 0 <= k < pair_count().

@@ -35,15 +35,17 @@ bool GoalTracker::advance(const Vec3& position, const Vec3& velocity,
 
 namespace {
 
-ClosestPointQuery make_query(RobotModel& model, const VecN& x,
-                             std::vector<bis_body>* bodies,
-                             std::vector<bis_segment>* poses) {
+std::vector<ClosestPointQuery> make_queries(RobotModel& model, const VecN& x,
+                                            std::vector<bis_body>* bodies,
+                                            std::vector<bis_segment>* poses) {
   const auto n = model.description().body_count;
   bodies->resize(n);
   poses->resize(n);
   model.bodies(bodies->data());
   model.body_poses(x.data(), poses->data());
-  return ClosestPointQuery(*bodies, *poses, 0.0);
+  std::vector<ClosestPointQuery> queries;
+  queries.emplace_back(*bodies, *poses, 0.0);
+  return queries;
 }
 
 bool same_matrix(const MatN& x, const MatN& y) {
@@ -66,7 +68,7 @@ SimAgent::SimAgent(const Plugin& plugin, const ParamSet& params, double dt)
       nu_(model_.control_dim()),
       angular_(model_.description().angular_states),
       x_(initial_state(model_)),
-      query_(make_query(model_, x_, &bodies_, &poses_)) {
+      queries_(make_queries(model_, x_, &bodies_, &poses_)) {
   if (nx_ > bis::kMaxDim || nu_ > bis::kMaxDim)
     throw PluginCallError("robot '" + std::string(plugin.name()) +
                           "' has more than " + std::to_string(bis::kMaxDim) +
@@ -202,33 +204,48 @@ void SimAgent::apply(const VecN& u, RandomStream& rng, double control_sigma) {
   model_.project_state(x_.data());
 }
 
+int SimAgent::add_obstacle(const ObstacleShape& shape) {
+  queries_.emplace_back(bodies_, poses_, shape);
+  return static_cast<int>(queries_.size()) - 1;
+}
+
+void SimAgent::measure_pairs(const VecN& x, const PairTarget* targets,
+                             int count, PairRecord* out) {
+  model_.body_poses(x.data(), poses_.data());
+  for (int k = 0; k < count; ++k) {
+    const PairTarget& target = targets[k];
+    const ClosestPoints cp =
+        queries_.at(target.slot).query(poses_.data(), target.center);
+    bis_obstacle_pair& p = out[k].pair;
+    double point_velocity[3];
+    model_.point_jacobian(x.data(), cp.body, cp.robot.data(), point_velocity,
+                          out[k].jacobian.data());
+    const Vec3 v_r(point_velocity);
+    const Vec3 rel = cp.robot - cp.obstacle;
+    const double norm = std::max(rel.norm(), 1e-12);
+    p.distance = cp.distance;
+    p.distance_rate = rel.dot(v_r - target.velocity) / norm;
+    for (int i = 0; i < 3; ++i) {
+      p.robot_point[i] = cp.robot[i];
+      p.robot_point_velocity[i] = v_r[i];
+      p.obstacle_point[i] = cp.obstacle[i];
+      p.obstacle_point_velocity[i] = target.velocity[i];
+      p.obstacle_point_acceleration[i] = target.acceleration[i];
+      out[k].obstacle_state[i] = target.center[i];
+      out[k].obstacle_state[3 + i] = target.velocity[i];
+    }
+    p.body = cp.body;
+    p.jacobian = out[k].jacobian.data();
+    p.obstacle_state = out[k].obstacle_state.data();
+    p.obstacle_state_dim = 6;
+  }
+}
+
 void SimAgent::measure_pair(const VecN& x, const Vec3& center,
                             const Vec3& velocity, const Vec3& acceleration,
                             PairRecord* out) {
-  model_.body_poses(x.data(), poses_.data());
-  const ClosestPoints cp = query_.query(poses_.data(), center);
-  bis_obstacle_pair& p = out->pair;
-  double point_velocity[3];
-  model_.point_jacobian(x.data(), cp.body, cp.robot.data(), point_velocity,
-                        out->jacobian.data());
-  const Vec3 v_r(point_velocity);
-  const Vec3 rel = cp.robot - cp.obstacle;
-  const double norm = std::max(rel.norm(), 1e-12);
-  p.distance = cp.distance;
-  p.distance_rate = rel.dot(v_r - velocity) / norm;
-  for (int i = 0; i < 3; ++i) {
-    p.robot_point[i] = cp.robot[i];
-    p.robot_point_velocity[i] = v_r[i];
-    p.obstacle_point[i] = cp.obstacle[i];
-    p.obstacle_point_velocity[i] = velocity[i];
-    p.obstacle_point_acceleration[i] = acceleration[i];
-    out->obstacle_state[i] = center[i];
-    out->obstacle_state[3 + i] = velocity[i];
-  }
-  p.body = cp.body;
-  p.jacobian = out->jacobian.data();
-  p.obstacle_state = out->obstacle_state.data();
-  p.obstacle_state_dim = 6;
+  const PairTarget target{0, center, velocity, acceleration};
+  measure_pairs(x, &target, 1, out);
 }
 
 void SimAgent::end_effector(const VecN& x, Vec3* position, Vec3* velocity) {

@@ -47,6 +47,15 @@ struct PairRecord {
   std::array<double, 6> obstacle_state{};
 };
 
+/// What a pair is measured against: an obstacle slot of the agent (see
+/// SimAgent::add_obstacle) at a centre with its velocity and acceleration.
+struct PairTarget {
+  int slot = 0;
+  Vec3 center = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  Vec3 acceleration = Vec3::Zero();
+};
+
 class SimAgent {
  public:
   SimAgent(const Plugin& plugin, const ParamSet& params, double dt);
@@ -62,8 +71,15 @@ class SimAgent {
   /// Applies u plus control noise for one frame (RK4 with u held), then
   /// clips to the state limits and projects onto the admissible set.
   void apply(const VecN& u, RandomStream& rng, double control_sigma);
-  /// The pair between this agent's bodies at state `x` and a sphere at
-  /// `center` moving with `velocity` and `acceleration`.
+  /// Adds an obstacle shape that pairs can be measured against and returns
+  /// its slot. Slot 0 is always there: a point (a sphere of radius 0).
+  int add_obstacle(const ObstacleShape& shape);
+  /// Measures the pairs between this agent's bodies at state `x` and each
+  /// target (the body poses are computed once for all of them).
+  void measure_pairs(const VecN& x, const PairTarget* targets, int count,
+                     PairRecord* out);
+  /// The pair between this agent's bodies at state `x` and a point at
+  /// `center` moving with `velocity` and `acceleration` (slot 0).
   void measure_pair(const VecN& x, const Vec3& center, const Vec3& velocity,
                     const Vec3& acceleration, PairRecord* out);
   /// x_dot = f(x) + g(x) u at x, in f and g.
@@ -99,7 +115,7 @@ class SimAgent {
   bool filter_ready_ = false;
   std::vector<bis_body> bodies_;
   std::vector<bis_segment> poses_;
-  ClosestPointQuery query_;
+  std::vector<ClosestPointQuery> queries_;  // one per obstacle slot
   GoalTracker goals_;
   // Scratch buffers: nothing is allocated per frame.
   VecN f_, k1_, k2_, k3_, k4_, tmp_;

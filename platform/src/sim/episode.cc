@@ -10,127 +10,13 @@
 #include "bis/unified.hpp"
 #include "metrics/episode_metrics.h"
 #include "sim/agent.h"
+#include "sim/control_call.h"
+#include "sim/world_entity.h"
 
 namespace bis::host {
 namespace {
 
 using bis::v1::Episode;
-
-const bis::v1::Agent* find_agent(const bis::v1::Scenario& s,
-                                 bis::v1::Agent::Role role) {
-  for (const auto& a : s.agents()) {
-    if (a.role() == role) return &a;
-  }
-  return nullptr;
-}
-
-Vec3 to_vec(const bis::v1::Vec3& v, bool planar) {
-  return Vec3(v.x(), v.y(), planar ? 0.0 : v.z());
-}
-
-// The passive human: its recorded motion and the estimate the robot keeps of
-// it (a Kalman filter on (p, v) with the double-integrator model, predicting
-// with the acceleration the human commanded, as each BIS agent does).
-class ReplayedHuman {
- public:
-  /// One recorded row: the state at a frame and the command the human
-  /// applied from it (to the next row).
-  struct Row {
-    Vec3 position, velocity, command;
-  };
-
-  ReplayedHuman(const bis::v1::Agent& agent, bool planar, double dt)
-      : agent_(agent), planar_(planar) {
-    MatN f = MatN::Zero(6, 6);
-    f.block(0, 3, 3, 3).setIdentity();
-    MatN g = MatN::Zero(6, 3);
-    g.block(3, 0, 3, 3).setIdentity();
-    discretize(f, g, dt, &a_, &b_);
-  }
-  /// Row r of the recording; r = -1 is the agent's initial state, the state
-  /// the first recorded move starts from.
-  Row row(int r) const {
-    const bis::v1::PointState& s =
-        r < 0 ? agent_.initial() : agent_.recorded(r);
-    return {to_vec(s.position(), planar_), to_vec(s.velocity(), planar_),
-            to_vec(s.acceleration(), planar_)};
-  }
-  /// Measures row r with noise and updates the estimate; the first call
-  /// initialises the filter, later ones predict from the last estimate with
-  /// the command recorded with the previously measured row.
-  void measure(int r, RandomStream& rng, double sigma_m, double sigma_u) {
-    const Row now = row(r);
-    VecN z(6);
-    for (int i = 0; i < 3; ++i) {
-      z[i] = now.position[i] + rng.normal(sigma_m);
-      z[3 + i] = now.velocity[i] + rng.normal(sigma_m);
-    }
-    if (planar_) z[2] = z[5] = 0.0;
-    if (!ready_) {
-      filter_.reset(z, sigma_m, sigma_u, 0);
-      ready_ = true;
-      predicted_with_ = Vec3::Zero();
-    } else {
-      // Fixed sizes: the human's model is always (p, v) in 3-D.
-      const Eigen::Map<const Eigen::Matrix<double, 6, 6>> a(a_.data());
-      const Eigen::Map<const Eigen::Matrix<double, 6, 3>> b(b_.data());
-      const Eigen::Map<const Eigen::Matrix<double, 6, 1>> x(
-          filter_.mean().data());
-      predicted_with_ = command_;
-      const Eigen::Matrix<double, 6, 1> predicted = a * x + b * command_;
-      filter_.predict(predicted, a_, b_);
-      filter_.update(z);
-    }
-    command_ = now.command;
-  }
-  Vec3 estimated_position() const { return filter_.mean().head<3>(); }
-  Vec3 estimated_velocity() const { return filter_.mean().segment<3>(3); }
-  /// The command the last prediction used (zero before the first one): the
-  /// human's most recent acceleration as the estimator knows it.
-  const Vec3& known_acceleration() const { return predicted_with_; }
-
- private:
-  const bis::v1::Agent& agent_;
-  bool planar_;
-  MatN a_, b_;
-  KalmanFilter filter_;
-  bool ready_ = false;
-  Vec3 command_ = Vec3::Zero(), predicted_with_ = Vec3::Zero();
-};
-
-// Everything the controller call needs, kept alive for the call.
-struct ControlCall {
-  VecN u0, f, u, lg;
-  MatN g;
-  bis_control_input input{};
-  bis_control_output output{};
-};
-
-void prepare_call(SimAgent& agent, const VecN& x_view, double dt,
-                  const PairRecord& pair, ControlCall* call) {
-  agent.dynamics(x_view, &call->f, &call->g);
-  const int nu = agent.control_dim();
-  call->u.resize(nu);
-  call->lg.resize(nu);
-  bis_control_input& in = call->input;
-  in.struct_size = sizeof(bis_control_input);
-  in.state_dim = static_cast<uint32_t>(agent.state_dim());
-  in.control_dim = static_cast<uint32_t>(nu);
-  in.dt = dt;
-  in.x = x_view.data();
-  in.u0 = call->u0.data();
-  in.f = call->f.data();
-  in.g = call->g.data();
-  in.u_min = agent.u_min().data();
-  in.u_max = agent.u_max().data();
-  in.pair_count = 1;
-  in.pairs = &pair.pair;
-  bis_control_output& out = call->output;
-  out = bis_control_output{};
-  out.struct_size = sizeof(bis_control_output);
-  out.u = call->u.data();
-  out.lg_phi = call->lg.data();
-}
 
 void append(google::protobuf::RepeatedField<double>* field, const double* v,
             int n) {
@@ -150,6 +36,7 @@ double median(std::vector<double> v) {
 struct EpisodeStepper::State {
   State(const EpisodeRequest& req, Episode* episode);
   void step();
+  void write_trace(const VecN& u_applied, int nearest, int critical);
   void finish();
 
   const EpisodeRequest& req;
@@ -162,35 +49,42 @@ struct EpisodeStepper::State {
   SimAgent robot;
   Controller controller;
   bool planar;
-  // The human: replayed (passive) or a ball agent of its own (interactive).
-  std::optional<ReplayedHuman> replay;
-  std::unique_ptr<SimAgent> human;
-  std::unique_ptr<Controller> human_safety;
-  std::unique_ptr<AgentPolicy> human_policy;
+  // The humans, then the obstacles (entity k is pair k of the metrics).
+  Entities entities;
+  int n = 0;
+  // Whether the world is more than the paper's one point-like human: then
+  // the results carry a record per entity and the traces their columns.
+  bool crowd = false;
+  int first_human = -1;
+  bool counts_human_goals = false;
   EpisodeMetrics metrics;
   bis::v1::Trace* trace = nullptr;
   int nx, nu;
   std::vector<double> controller_us;
-  PairRecord true_pair, view_pair, human_pair;
-  ControlCall call, human_call;
-  bool have_scored_pair = false;
-  double scored_d = 0, scored_rate = 0;
-  // The interactive human's true velocity and applied command of the last
-  // frame (for the finite difference and the estimator's known command).
-  Vec3 human_prev_velocity = Vec3::Zero();
-  Vec3 human_last_command = Vec3::Zero();
-  Vec3 ee_p, ee_v, hp, hv;
+  // Per entity: the robot's obstacle slot, what its pairs are measured
+  // against (truth and view), the pairs, and last frame's true pair.
+  std::vector<int> slot;
+  std::vector<PairTarget> true_targets, view_targets;
+  std::vector<PairRecord> true_pairs, view_pairs;
+  std::vector<double> scored_d, scored_rate;
+  std::vector<int> critical_frames;
+  // The controller's pairs, nearest first: call_pairs[i] is entity
+  // order[i]'s view pair.
+  std::vector<int> order;
+  std::vector<bis_obstacle_pair> call_pairs;
+  ControlCall call;
+  bool have_scored_pairs = false;
+  Vec3 ee_p, ee_v;
   int t = 0;
 };
 
 namespace {
 
-const bis::v1::Agent& require_agent(const bis::v1::Scenario& s,
-                                    bis::v1::Agent::Role role) {
-  const bis::v1::Agent* a = find_agent(s, role);
-  if (a == nullptr)
-    throw std::invalid_argument("scenario needs one ROBOT and one HUMAN agent");
-  return *a;
+const bis::v1::Agent& require_robot(const bis::v1::Scenario& s) {
+  for (const auto& a : s.agents()) {
+    if (a.role() == bis::v1::Agent::ROBOT) return a;
+  }
+  throw std::invalid_argument("scenario needs one ROBOT agent");
 }
 
 // BIS_LOOKAHEAD is defined by the recording it looks ahead in.
@@ -198,16 +92,10 @@ constexpr const char* kLookaheadInteractive =
     "options.frame_timing: BIS_LOOKAHEAD needs the passive human (a recording "
     "to look one frame ahead in); human_mode INTERACTIVE has none";
 
-// Checks the scenario before any plugin instance is made.
+// Checks the options before any plugin instance is made (the entities check
+// their own agents).
 const EpisodeRequest& validated(const EpisodeRequest& req) {
-  const bis::v1::Scenario& sc = *req.scenario;
-  require_agent(sc, bis::v1::Agent::ROBOT);
-  const bis::v1::Agent& human = require_agent(sc, bis::v1::Agent::HUMAN);
-  if (!req.options.interactive &&
-      human.recorded_size() < static_cast<int>(sc.frame_count()))
-    throw std::invalid_argument(
-        "the human's recording is shorter than the "
-        "frame count");
+  require_robot(*req.scenario);
   if (req.options.interactive && req.options.bis_lookahead)
     throw std::invalid_argument(kLookaheadInteractive);
   return req;
@@ -237,127 +125,91 @@ EpisodeStepper::State::State(const EpisodeRequest& r, Episode* e)
       nx(robot.state_dim()),
       nu(robot.control_dim()) {
   const bis::v1::Scenario& sc = *req.scenario;
-  const bis::v1::Agent& robot_agent = require_agent(sc, bis::v1::Agent::ROBOT);
-  const bis::v1::Agent& human_agent = require_agent(sc, bis::v1::Agent::HUMAN);
-  robot.goals() = GoalTracker(&robot_agent.goals(), planar);
-  if (opt.interactive) {
-    const Plugin* model =
-        planar ? req.human.planar_model : req.human.spatial_model;
-    if (model == nullptr || !req.human.policy || !req.human.controller)
-      throw std::invalid_argument("interactive mode needs a human agent");
-    human = std::make_unique<SimAgent>(*model, ParamSet(), dt);
-    human_safety = std::make_unique<Controller>(*req.human.controller,
-                                                req.human.controller_params);
-    human_policy = std::make_unique<AgentPolicy>(*req.human.policy,
-                                                 req.human.policy_params);
-    VecN hx = VecN::Zero(human->state_dim());
-    const int half = human->state_dim() / 2;
-    const Vec3 p0 = to_vec(human_agent.initial().position(), planar);
-    const Vec3 v0 = to_vec(human_agent.initial().velocity(), planar);
-    for (int i = 0; i < half; ++i) {
-      hx[i] = p0[i];
-      hx[half + i] = v0[i];
-    }
-    human->set_state(hx);
-    human->goals() = GoalTracker(&human_agent.goals(), planar);
-  } else {
-    replay.emplace(human_agent, planar, dt);
+  robot.goals() = GoalTracker(&require_robot(sc).goals(), planar);
+  entities = make_entities({&req, planar, dt, sigma_m, sigma_u, &rng});
+  n = static_cast<int>(entities.size());
+  if (n == 0)
+    throw std::invalid_argument(
+        "scenario needs at least one HUMAN agent or one obstacle");
+  for (int k = 0; k < n; ++k) {
+    const WorldEntity& en = *entities[k];
+    const bool human = en.kind() == bis::v1::EntityResult::REPLAYED_HUMAN ||
+                       en.kind() == bis::v1::EntityResult::INTERACTIVE_HUMAN;
+    if (human && first_human < 0) first_human = k;
+    if (en.kind() == bis::v1::EntityResult::INTERACTIVE_HUMAN)
+      counts_human_goals = true;
+    // A point-like human is measured by the query the robot is built with,
+    // the one-human world's arithmetic exactly.
+    const bool point = en.shape().kind == ObstacleShape::Kind::kSphere &&
+                       en.shape().radius == 0;
+    slot.push_back(point ? 0 : robot.add_obstacle(en.shape()));
   }
+  crowd = !(n == 1 && first_human == 0 && slot[0] == 0);
+  true_targets.resize(n);
+  view_targets.resize(n);
+  true_pairs.resize(n);
+  view_pairs.resize(n);
+  scored_d.assign(n, 0);
+  scored_rate.assign(n, 0);
+  critical_frames.assign(n, 0);
+  call_pairs.resize(n);
   trace = opt.trace ? episode->mutable_trace() : nullptr;
   if (trace) {
     trace->set_frame_count(frames);
     trace->set_state_dim(nx);
     trace->set_control_dim(nu);
+    if (crowd) trace->set_entity_count(n);
   }
   controller_us.reserve(frames);
 }
 
 void EpisodeStepper::State::step() {
-  // 1. The human: its goal, then its state of this frame.
-  if (replay) {
-    const ReplayedHuman::Row now = replay->row(t);
-    hp = now.position;
-    hv = now.velocity;
-  } else {
-    human->end_effector(human->state(), &hp, &hv);
-    if (human->goals().advance(hp, hv, opt.goal_distance, opt.goal_speed))
-      metrics.human_goal_reached();
+  // 1. Every entity's true state of this frame (and interactive goals).
+  for (int k = 0; k < n; ++k) {
+    if (entities[k]->begin_frame(t)) metrics.human_goal_reached();
   }
 
-  // 2. The robot: score last frame's pair, advance its goal, estimate.
-  if (have_scored_pair) metrics.score_frame(t, scored_d, scored_rate);
+  // 2. The robot: score last frame's pairs, advance its goal, estimate.
+  if (have_scored_pairs) {
+    for (int k = 0; k < n; ++k)
+      metrics.score_pair(t, k, scored_d[k], scored_rate[k]);
+    metrics.end_frame();
+  }
   robot.end_effector(robot.state(), &ee_p, &ee_v);
   if (robot.goals().advance(ee_p, ee_v, opt.goal_distance, opt.goal_speed))
     metrics.robot_goal_reached();
   // With the true state feeding the controllers (GROUND_TRUTH) no estimate
   // is read, so no filter runs: the robot's noisy measurement is still drawn
-  // (u0 is computed from it), the human's is not needed.
+  // (u0 is computed from it), the humans' are not needed.
   robot.measure(rng, sigma_m, sigma_u, !opt.ground_truth);
 
-  // What the controller is told about the human: position, velocity and
-  // acceleration (the pair's obstacle_point_acceleration, which enters L_f
-  // through the partials of d_dot with respect to the human's velocity).
-  Vec3 hp_view, hv_view, ha_view;
-  if (replay) {
-    // The row the robot's side observes in this frame: this frame's
-    // (causal), or BIS's previous one (row -1 is the initial state, from
-    // which BIS's human makes its first recorded move).
-    const int seen = opt.bis_lookahead ? t - 1 : t;
-    if (!opt.ground_truth) replay->measure(seen, rng, sigma_m, sigma_u);
-    const ReplayedHuman::Row observed = replay->row(seen);
-    if (opt.ground_truth) {
-      // BIS: the true position and the recorded velocity.
-      hp_view = observed.position;
-      hv_view = observed.velocity;
-    } else {
-      hp_view = replay->estimated_position();
-      hv_view = replay->estimated_velocity();
-    }
-    if (opt.bis_lookahead) {
-      // BIS's look-ahead: the step from the observed row to this frame's.
-      ha_view = (hv - observed.velocity) / dt;
-    } else if (opt.ground_truth) {
-      // The finite difference of the true velocity, (v_t - v_{t-1}) / dt.
-      ha_view =
-          t == 0 ? Vec3::Zero() : Vec3((hv - replay->row(t - 1).velocity) / dt);
-    } else {
-      // The estimator predicts with the human's commanded acceleration (as
-      // every BIS agent's filter does), so the platform's model treats that
-      // command as known to the robot. The controller gets exactly that
-      // knowledge and no more: the command the filter's last prediction
-      // used, i.e. the human's acceleration of the last frame, the same
-      // information an interactive human's estimator has. (A real robot
-      // would not see the command; converted BIS scenarios record 0.)
-      ha_view = replay->known_acceleration();
-    }
-  } else {
-    if (!opt.ground_truth) human->measure(rng, sigma_m, sigma_u);
-    if (opt.ground_truth) {
-      hp_view = hp;
-      hv_view = hv;
-      ha_view = t == 0 ? Vec3::Zero() : Vec3((hv - human_prev_velocity) / dt);
-    } else {
-      human->end_effector(human->estimate(), &hp_view, &hv_view);
-      // The command the human applied last frame, which the robot's
-      // estimator of the human predicted with (see the passive case); this
-      // frame's command is not decided yet when the robot acts.
-      ha_view = human_last_command;
-    }
-    human_prev_velocity = hv;
+  // 3. What the robot's side observes of every entity, and the pairs: the
+  // true ones (scored) and the observed ones (the controller's).
+  for (int k = 0; k < n; ++k) {
+    const EntityView view = entities[k]->observe(t);
+    const EntityState& truth = entities[k]->truth();
+    true_targets[k] = {slot[k], truth.position, truth.velocity, Vec3::Zero()};
+    view_targets[k] = {slot[k], view.position, view.velocity,
+                       view.acceleration};
   }
-
-  robot.measure_pair(robot.state(), hp, hv, Vec3::Zero(), &true_pair);
+  robot.measure_pairs(robot.state(), true_targets.data(), n, true_pairs.data());
   const VecN& x_view = opt.ground_truth ? robot.state() : robot.estimate();
-  robot.measure_pair(x_view, hp_view, hv_view, ha_view, &view_pair);
+  robot.measure_pairs(x_view, view_targets.data(), n, view_pairs.data());
+  // The controller gets every pair, nearest first (the copies point into
+  // view_pairs' buffers, which stay put).
+  order_by_distance(view_pairs.data(), n, &order);
+  for (int i = 0; i < n; ++i) call_pairs[i] = view_pairs[order[i]].pair;
 
-  // Reference control from the robot's observation of itself.
+  // 4. Reference control from the robot's observation of itself, then the
+  // safe control.
   call.u0.resize(nu);
   const VecN& x_ref =
       opt.ground_truth ? robot.last_measurement() : robot.estimate();
   robot.model().reference_control(x_ref.data(), robot.goals().position().data(),
                                   robot.goals().velocity().data(),
                                   call.u0.data());
-  prepare_call(robot, x_view, dt, view_pair, &call);
+  prepare_call(robot, x_view, dt, call_pairs.data(), static_cast<uint32_t>(n),
+               &call);
   const auto start = std::chrono::steady_clock::now();
   controller.compute_control(call.input, call.output);
   const auto stop = std::chrono::steady_clock::now();
@@ -367,77 +219,87 @@ void EpisodeStepper::State::step() {
   const bool infeasible = call.output.solver_status == BIS_SOLVER_INFEASIBLE;
   metrics.add_control(call.output.intervened != 0, (call.u - call.u0).norm(),
                       infeasible);
+  const int critical = order[call.output.critical_pair];
+  ++critical_frames[critical];
 
-  // The interactive human acts on the robot's current closest point.
-  VecN human_u;
-  if (human) {
-    const Vec3 c_r(true_pair.pair.robot_point);
-    const Vec3 v_r(true_pair.pair.robot_point_velocity);
-    human->measure_pair(human->state(), c_r, v_r, Vec3::Zero(), &human_pair);
-    Vec3 gp = human->goals().position(), gv = human->goals().velocity();
-    Vec3 normals;
-    for (int i = 0; i < 3; ++i) normals[i] = rng.normal(1.0);
-    const int dim = planar ? 2 : 3;
-    bis_agent_input ain{sizeof(bis_agent_input),
-                        static_cast<uint32_t>(dim),
-                        dt,
-                        hp.data(),
-                        hv.data(),
-                        gp.data(),
-                        gv.data(),
-                        normals.data()};
-    double accel[3] = {0, 0, 0};
-    human_policy->act(ain, accel);
-    human_call.u0 = VecN::Zero(human->control_dim());
-    for (int i = 0; i < human->control_dim() && i < 3; ++i)
-      human_call.u0[i] = accel[i];
-    prepare_call(*human, human->state(), dt, human_pair, &human_call);
-    human_safety->compute_control(human_call.input, human_call.output);
-    human_u = human->clip_control(human_call.u);
-  }
+  // 5. Interactive humans decide on the true world.
+  for (int k = 0; k < n; ++k) entities[k]->decide(entities, true_pairs);
 
   if (trace) {
-    append(trace->mutable_robot_state(), robot.state().data(), nx);
-    const double hs[6] = {hp[0], hp[1], hp[2], hv[0], hv[1], hv[2]};
-    append(trace->mutable_human_state(), hs, 6);
-    append(trace->mutable_u0(), call.u0.data(), nu);
-    append(trace->mutable_u(), call.u.data(), nu);
-    append(trace->mutable_u_applied(), u_applied.data(), nu);
-    trace->add_distance(true_pair.pair.distance);
-    trace->add_distance_rate(true_pair.pair.distance_rate);
-    trace->add_phi(call.output.phi);
-    const Decomposition dec =
-        decompose(call.u, call.u0, call.lg, call.output.phi, call.output.lf_phi,
-                  call.output.slack);
-    trace->add_alpha(dec.alpha);
-    trace->add_beta(dec.beta);
-    trace->add_mu(dec.mu);
-    trace->add_gamma(dec.gamma);
-    trace->add_indicator_a(dec.indicator_a);
-    trace->add_indicator_b(dec.indicator_b);
-    trace->add_intervened(call.output.intervened != 0);
-    append(trace->mutable_robot_point(), true_pair.pair.robot_point, 3);
-    append(trace->mutable_obstacle_point(), true_pair.pair.obstacle_point, 3);
-    append(trace->mutable_robot_goal(), robot.goals().position().data(), 3);
-    append(trace->mutable_end_effector(), ee_p.data(), 3);
+    int nearest = 0;
+    for (int k = 1; k < n; ++k) {
+      if (true_pairs[k].pair.distance < true_pairs[nearest].pair.distance)
+        nearest = k;
+    }
+    write_trace(u_applied, nearest, critical);
   }
 
-  // 3. Apply the controls (plus control noise) for one frame.
+  // 6. Apply the controls (plus control noise) for one frame.
   robot.apply(u_applied, rng, sigma_u);
-  if (human) {
-    human->apply(human_u, rng, sigma_u);
-    human_last_command = Vec3::Zero();
-    for (int i = 0; i < human->control_dim() && i < 3; ++i)
-      human_last_command[i] = human_u[i];
+  for (int k = 0; k < n; ++k) entities[k]->apply();
+  for (int k = 0; k < n; ++k) {
+    scored_d[k] = true_pairs[k].pair.distance;
+    scored_rate[k] = true_pairs[k].pair.distance_rate;
   }
-  scored_d = true_pair.pair.distance;
-  scored_rate = true_pair.pair.distance_rate;
-  have_scored_pair = true;
+  have_scored_pairs = true;
   ++t;
 }
 
+void EpisodeStepper::State::write_trace(const VecN& u_applied, int nearest,
+                                        int critical) {
+  append(trace->mutable_robot_state(), robot.state().data(), nx);
+  if (first_human >= 0) {
+    const EntityState& h = entities[first_human]->truth();
+    const double hs[6] = {h.position[0], h.position[1], h.position[2],
+                          h.velocity[0], h.velocity[1], h.velocity[2]};
+    append(trace->mutable_human_state(), hs, 6);
+  }
+  append(trace->mutable_u0(), call.u0.data(), nu);
+  append(trace->mutable_u(), call.u.data(), nu);
+  append(trace->mutable_u_applied(), u_applied.data(), nu);
+  const bis_obstacle_pair& near = true_pairs[nearest].pair;
+  trace->add_distance(near.distance);
+  trace->add_distance_rate(near.distance_rate);
+  trace->add_phi(call.output.phi);
+  const Decomposition dec = decompose(call.u, call.u0, call.lg, call.output.phi,
+                                      call.output.lf_phi, call.output.slack);
+  trace->add_alpha(dec.alpha);
+  trace->add_beta(dec.beta);
+  trace->add_mu(dec.mu);
+  trace->add_gamma(dec.gamma);
+  trace->add_indicator_a(dec.indicator_a);
+  trace->add_indicator_b(dec.indicator_b);
+  trace->add_intervened(call.output.intervened != 0);
+  append(trace->mutable_robot_point(), near.robot_point, 3);
+  append(trace->mutable_obstacle_point(), near.obstacle_point, 3);
+  append(trace->mutable_robot_goal(), robot.goals().position().data(), 3);
+  append(trace->mutable_end_effector(), ee_p.data(), 3);
+  if (!crowd) return;
+  for (int k = 0; k < n; ++k) {
+    const EntityState& s = entities[k]->truth();
+    append(trace->mutable_entity_state(), s.position.data(), 3);
+    append(trace->mutable_entity_state(), s.velocity.data(), 3);
+    trace->add_entity_distance(true_pairs[k].pair.distance);
+    trace->add_entity_distance_rate(true_pairs[k].pair.distance_rate);
+  }
+  trace->add_nearest_entity(static_cast<uint32_t>(nearest));
+  trace->add_critical_entity(static_cast<uint32_t>(critical));
+}
+
 void EpisodeStepper::State::finish() {
-  metrics.fill(episode->mutable_metrics(), opt.interactive);
+  metrics.fill(episode->mutable_metrics(), counts_human_goals);
+  if (crowd) {
+    for (int k = 0; k < n; ++k) {
+      const WorldEntity& en = *entities[k];
+      bis::v1::EntityResult* out = episode->add_entities();
+      out->set_id(en.id());
+      out->set_kind(en.kind());
+      *out->mutable_shape() = en.shape_proto();
+      if (k < metrics.pair_count()) metrics.fill_pair(k, out);
+      out->set_critical_frames(critical_frames[k]);
+      out->set_goals(en.goals());
+    }
+  }
   auto* timing = episode->mutable_timing();
   timing->set_controller_median_us(median(controller_us));
   timing->set_controller_max_us(
