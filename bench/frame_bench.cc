@@ -19,7 +19,8 @@ namespace {
 struct World {
   PluginRegistry registry = load_plugins("");
   bis::v1::Scenario scenario =
-      load_scenarios(BIS_SOURCE_DIR "/scenarios/paper/scenario_000.binpb", true)
+      load_scenarios(BIS_SOURCE_DIR "/scenarios/paper/scenario_000.binpb",
+                     ScenarioRules{})
           .at(0)
           .scenario;
 };

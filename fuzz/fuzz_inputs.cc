@@ -69,9 +69,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   expect_clean([&] {
     bis::v1::Scenario s;
     bis::host::parse_text_proto(text, "fuzz.txtpb", &s);
-    for (bool recording : {true, false}) {
-      expect_clean(
-          [&] { bis::host::validate_scenario(s, "fuzz.txtpb", recording); });
+    for (bool interactive : {false, true}) {
+      for (bool lookahead : {false, true}) {
+        expect_clean([&] {
+          bis::host::validate_scenario(
+              s, "fuzz.txtpb",
+              {.default_interactive = interactive, .lookahead = lookahead});
+        });
+      }
     }
   });
   expect_clean([&] {

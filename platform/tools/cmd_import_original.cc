@@ -130,7 +130,7 @@ int run_import_original(const std::vector<std::string>& args) {
       scenarios.push_back(host::import_original_scenario(f));
       // The converter checks its input; this checks its output against what
       // the simulator will demand of the file.
-      host::validate_scenario(scenarios.back(), f, true);
+      host::validate_scenario(scenarios.back(), f, host::ScenarioRules{});
     }
     std::error_code ec;
     if (std::filesystem::exists(out, ec) &&

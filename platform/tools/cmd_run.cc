@@ -73,11 +73,16 @@ int run_run(const std::vector<std::string>& raw_args) {
     config.robot_params =
         host::resolve_params(*config.robot, given, "--robot_param");
     plan.configs.push_back(config);
-    if (plan.options.interactive) plan.human = host::default_human(registry);
     const std::string scen = FLAGS_scenario.empty()
                                  ? bundled_scenarios_dir() + "/smoke"
                                  : FLAGS_scenario;
-    plan.scenarios = host::load_scenarios(scen, !plan.options.interactive);
+    plan.scenarios = host::load_scenarios(
+        scen, {.default_interactive = plan.options.interactive,
+               .lookahead = plan.options.bis_lookahead});
+    // After the scenarios: they may ask for interactive humans with
+    // --human=passive.
+    if (host::needs_human_agents(plan))
+      plan.human = host::default_human(registry);
     plan.experiment = "run";
     std::error_code ec;
     if (!FLAGS_force && std::filesystem::exists(FLAGS_out, ec))

@@ -24,6 +24,8 @@ bis_add_host_test(host_metrics_test SOURCES metrics_test.cc)
 bis_add_host_test(host_estimation_test SOURCES kalman_filter_test.cc)
 bis_add_host_test(host_geometry_test SOURCES closest_points_test.cc)
 bis_add_host_test(host_cli_test SOURCES cli_test.cc)
+# Scenario validation (crowds, obstacles) and when human plugins load.
+bis_add_host_test(host_scenario_set_test SOURCES scenario_set_test.cc)
 
 # Analysis, diff and export: the diff and export tests also run the binary.
 # Each carries the label host_<name> (ctest -L host_diff).

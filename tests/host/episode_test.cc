@@ -16,8 +16,8 @@ class Episodes : public ::testing::Test {
  protected:
   void SetUp() override {
     registry_.load_directory(std::string(BIS_BUILD_DIR) + "/lib/bis/plugins");
-    scenarios_ =
-        load_scenarios(std::string(BIS_SOURCE_DIR) + "/scenarios/smoke", true);
+    scenarios_ = load_scenarios(
+        std::string(BIS_SOURCE_DIR) + "/scenarios/smoke", ScenarioRules{});
   }
   bis::v1::ResultFile run(const std::string& robot,
                           const std::string& controller,

@@ -144,11 +144,11 @@ TEST(OriginalImport, FieldsComeFromTheFile) {
   EXPECT_EQ(human.initial().position().y(), 5.0);
   EXPECT_EQ(human.initial().position().z(), 0.0);
   EXPECT_EQ(human.initial().velocity().x(), 0.0);
-  EXPECT_NO_THROW(validate_scenario(s, kData0, true));
+  EXPECT_NO_THROW(validate_scenario(s, kData0, ScenarioRules{}));
 }
 
 TEST(OriginalImport, TheBundledSetIsTheOriginals30WithItsLicence) {
-  const auto set = load_scenarios(kBundled, true);
+  const auto set = load_scenarios(kBundled, ScenarioRules{});
   ASSERT_EQ(set.size(), 30u);
   for (uint32_t k = 0; k < 30; ++k) {
     const auto& s = set[k].scenario;

@@ -157,12 +157,16 @@ RunPlan plan_experiment(const bis::v1::Experiment& e,
                       "' appears twice (give controllers distinct labels "
                       "or grids)");
   }
-  if (plan.options.interactive) plan.human = default_human(registry);
   const std::filesystem::path scen =
       std::filesystem::path(e.scenarios()).is_absolute()
           ? std::filesystem::path(e.scenarios())
           : (path.parent_path() / e.scenarios()).lexically_normal();
-  plan.scenarios = load_scenarios(scen, !plan.options.interactive);
+  plan.scenarios =
+      load_scenarios(scen, {.default_interactive = plan.options.interactive,
+                            .lookahead = plan.options.bis_lookahead});
+  // After the scenarios: they may ask for interactive humans in a passive
+  // experiment.
+  if (needs_human_agents(plan)) plan.human = default_human(registry);
   return plan;
 }
 

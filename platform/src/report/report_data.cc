@@ -158,7 +158,7 @@ std::filesystem::path default_scenarios_dir(
 
 LoadedScenario find_scenario(const std::filesystem::path& where,
                              const std::string& name) {
-  for (auto& s : load_scenarios(where, true))
+  for (auto& s : load_scenarios(where, ScenarioRules{}))
     if (s.scenario.name() == name) return std::move(s);
   throw FileError(where.string() + ": no scenario named '" + name +
                   "' (pass --scenarios=DIR)");
@@ -174,7 +174,7 @@ bis::v1::Episode resimulate(const bis::v1::ResultFile& result,
   bis::v1::Options options = result.options();
   options.set_trace(true);
   set_options(&plan, options);
-  if (plan.options.interactive) plan.human = default_human(registry);
+  if (needs_human_agents(plan)) plan.human = default_human(registry);
   plan.experiment = result.experiment();
   bis::v1::ResultFile one = execute(plan, 1, nullptr);
   bis::v1::Episode episode = std::move(*one.mutable_episodes(0));

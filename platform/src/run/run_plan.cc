@@ -252,4 +252,16 @@ HumanAgent default_human(const PluginRegistry& registry) {
   return h;
 }
 
+bool needs_human_agents(const RunPlan& plan) {
+  if (plan.options.interactive) return true;
+  for (const auto& s : plan.scenarios) {
+    for (const auto& a : s.scenario.agents()) {
+      if (a.role() == bis::v1::Agent::HUMAN &&
+          a.behaviour() == bis::v1::Agent::INTERACTIVE)
+        return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace bis::host

@@ -31,7 +31,7 @@ struct RunPlan {
   std::vector<ConfigSpec> configs;
   std::vector<LoadedScenario> scenarios;
   EpisodeOptions options;
-  HumanAgent human;  // interactive mode only
+  HumanAgent human;  // only when needs_human_agents(*this)
   bis::v1::Options options_message;
   std::string experiment;  // name, for the result file
   /// Runs of every (configuration, scenario), each with independent noise.
@@ -162,6 +162,12 @@ void compute_aggregates(bis::v1::ResultFile* result);
 /// (ball2d/ball3d by the robot's workspace, heuristic policy, SSA d_min 1,
 /// k 1).
 HumanAgent default_human(const PluginRegistry& registry);
+
+/// Whether a plan's episodes need the interactive human's plugins
+/// (default_human): its options are INTERACTIVE, or one of its scenarios
+/// has a HUMAN whose behaviour is INTERACTIVE. Only then does a plan load
+/// them, so a passive plan's inputs (and fingerprint) name no human plugins.
+bool needs_human_agents(const RunPlan& plan);
 
 }  // namespace bis::host
 

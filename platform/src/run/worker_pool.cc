@@ -363,7 +363,7 @@ int worker_main(const std::string& plugins, int in_fd, int out_fd) {
       if (!read_frame(in_fd, &blob) || !s.scenario.ParseFromString(blob))
         throw std::runtime_error("malformed plan");
     }
-    if (plan.options.interactive) plan.human = default_human(registry);
+    if (needs_human_agents(plan)) plan.human = default_human(registry);
     char task[8];
     while (read_exact(in_fd, task, sizeof(task))) {
       // The task is the episode's global index, low 32 bits first.

@@ -20,17 +20,36 @@ struct LoadedScenario {
   bis::v1::Scenario scenario;
 };
 
-/// Checks a scenario's meaning; throws FileError naming the file, the field
-/// and what was expected. `needs_recording`: passive humans need a recorded
-/// state per frame.
+/// Most HUMAN agents and obstacles one scenario may hold together: each is
+/// one pair, and so one constraint row, of the controllers' QPs
+/// (kMaxQpConstraints in bis/qp.hpp).
+inline constexpr int kMaxEntities = 32;
+
+/// What an experiment's options demand of its scenarios.
+struct ScenarioRules {
+  /// Options.human_mode INTERACTIVE: a HUMAN whose behaviour is unspecified
+  /// acts instead of replaying its recording (and so needs none). Otherwise
+  /// it replays and needs a recorded state per frame, as a REPLAYED one
+  /// always does.
+  bool default_interactive = false;
+  /// Options.frame_timing BIS_LOOKAHEAD: every HUMAN must replay (an
+  /// interactive one has no recording to look one frame ahead in).
+  bool lookahead = false;
+};
+
+/// Checks a scenario's meaning under `rules`; throws FileError naming the
+/// file, the field and what was expected: exactly one ROBOT, at least one
+/// HUMAN or obstacle and at most kMaxEntities of them together, ids unique
+/// among agents and obstacles, every shape and path well formed.
 void validate_scenario(const bis::v1::Scenario& scenario,
-                       const std::filesystem::path& path, bool needs_recording);
+                       const std::filesystem::path& path,
+                       const ScenarioRules& rules);
 
 /// Loads one scenario file, or every scenario file (*.txtpb, *.binpb) of a
-/// folder in name order; each is validated. An unnamed scenario takes its
-/// file's stem as name.
+/// folder in name order; each is validated under `rules`. An unnamed
+/// scenario takes its file's stem as name.
 std::vector<LoadedScenario> load_scenarios(const std::filesystem::path& path,
-                                           bool needs_recording);
+                                           const ScenarioRules& rules);
 
 }  // namespace bis::host
 
