@@ -4,12 +4,18 @@
 // paper experiment's options (Kalman estimation, BIS safety score, passive
 // human) on the first paper scenario (600 frames). Each benchmark iteration
 // is one frame; a new episode starts (untimed) when one ends.
+//
+// crowd_frame/<robot>/<method>/H: the same frame in a world of H replayed
+// humans (generated with `bis generate --humans=H`, 30 s), each with its
+// Kalman filter and its pair: the cost of a frame per human.
 #include <benchmark/benchmark.h>
 
+#include <map>
 #include <memory>
 #include <string>
 
 #include "loader/plugin_registry.h"
+#include "scenario/generator.h"
 #include "scenario/scenario_set.h"
 #include "sim/episode.h"
 
@@ -30,11 +36,27 @@ World& world() {
   return w;
 }
 
+// The world of H humans, generated once (untimed).
+const bis::v1::Scenario& crowd(int humans) {
+  static std::map<int, bis::v1::Scenario> worlds;
+  auto it = worlds.find(humans);
+  if (it == worlds.end()) {
+    GeneratorOptions g;
+    g.count = 1;
+    g.humans = static_cast<uint32_t>(humans);
+    g.obstacles = 0;
+    it =
+        worlds.emplace(humans, generate_scenario(world().registry, g, 0)).first;
+  }
+  return it->second;
+}
+
 void frame(benchmark::State& state, const std::string& robot,
-           const std::string& controller) {
+           const std::string& controller,
+           const bis::v1::Scenario* scenario = nullptr) {
   World& w = world();
   EpisodeRequest req;
-  req.scenario = &w.scenario;
+  req.scenario = scenario ? scenario : &w.scenario;
   req.robot = &w.registry.get(robot, BIS_KIND_ROBOT);
   req.controller = &w.registry.get(controller, BIS_KIND_CONTROLLER);
   bis::v1::Options options;
@@ -67,6 +89,19 @@ const int registered = [] {
           [robot = std::string(robot), method = std::string(method)](
               benchmark::State& s) { frame(s, robot, method); })
           ->Unit(benchmark::kMicrosecond);
+  for (const char* robot : {"ball3d", "scara", "arm4dof"})
+    for (const char* method :
+         {"none", "pfm", "sma", "ssa", "bfm", "sss", "unified"})
+      for (int humans : {1, 2, 4, 8})
+        benchmark::RegisterBenchmark(
+            (std::string("crowd_frame/") + robot + "/" + method + "/" +
+             std::to_string(humans))
+                .c_str(),
+            [robot = std::string(robot), method = std::string(method),
+             humans](benchmark::State& s) {
+              frame(s, robot, method, &crowd(humans));
+            })
+            ->Unit(benchmark::kMicrosecond);
   return 0;
 }();
 

@@ -1,4 +1,5 @@
-// bis generate: a scenario set with the original benchmark's distribution.
+// bis generate: a scenario set with the original benchmark's distribution,
+// optionally with several humans and static obstacles.
 #include <gflags/gflags.h>
 
 #include <cstdio>
@@ -15,6 +16,15 @@ DEFINE_uint32(count, 40, "Number of scenarios");
 DEFINE_double(seconds, 30, "Length of each scenario in seconds");
 DEFINE_double(fps, 20, "Frames per second");
 DEFINE_uint64(seed, 1, "Seed of the set (each scenario derives its own)");
+DEFINE_int32(humans, 1,
+             "Number of HUMAN agents, each with a recorded motion (with more "
+             "than one, or with obstacles, they avoid each other and the "
+             "obstacles); 1 to 32 together with --obstacles");
+DEFINE_int32(obstacles, 0,
+             "Number of static obstacles: capsule pillars and boxes, "
+             "alternately, placed at random clear of the robots' bases and "
+             "starts and the humans' starts; every goal stays 2.5 m from "
+             "them");
 DECLARE_string(out);
 DECLARE_string(format);
 
@@ -37,6 +47,25 @@ int run_generate(const std::vector<std::string>& args) {
                  "bis generate: --count, --seconds and --fps must be > 0\n");
     return kExitUsage;
   }
+  if (FLAGS_humans < 0 || FLAGS_obstacles < 0) {
+    std::fprintf(stderr, "bis generate: --%s: expected a number >= 0, got %d\n",
+                 FLAGS_humans < 0 ? "humans" : "obstacles",
+                 FLAGS_humans < 0 ? FLAGS_humans : FLAGS_obstacles);
+    return kExitUsage;
+  }
+  host::GeneratorOptions o;
+  o.count = FLAGS_count;
+  o.seconds = FLAGS_seconds;
+  o.fps = FLAGS_fps;
+  o.seed = FLAGS_seed;
+  o.humans = static_cast<uint32_t>(FLAGS_humans);
+  o.obstacles = static_cast<uint32_t>(FLAGS_obstacles);
+  try {
+    host::check_generator_options(o);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "bis generate: %s\n", e.what());
+    return kExitUsage;
+  }
   const char* ext;
   if (FLAGS_format == "binary") {
     ext = ".binpb";
@@ -48,11 +77,6 @@ int run_generate(const std::vector<std::string>& args) {
   }
   try {
     const auto registry = host::load_plugins(FLAGS_plugins);
-    host::GeneratorOptions o;
-    o.count = FLAGS_count;
-    o.seconds = FLAGS_seconds;
-    o.fps = FLAGS_fps;
-    o.seed = FLAGS_seed;
     Progress progress("generate");
     std::vector<bis::v1::Scenario> scenarios;
     for (uint32_t i = 0; i < o.count; ++i) {

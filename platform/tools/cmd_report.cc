@@ -15,10 +15,7 @@
 DECLARE_string(plugins);
 DECLARE_string(out);
 DECLARE_bool(force);
-DEFINE_string(scenarios, "",
-              "Scenario file or folder to re-simulate traced episodes from "
-              "(default: the bundled folder named after the result's "
-              "experiment, else the paper's)");
+DECLARE_string(scenarios);
 DEFINE_string(trace_robot, "",
               "Robot model of the trajectory figures (default: the first "
               "ball model)");

@@ -12,8 +12,10 @@ const std::vector<Command>& commands() {
        "[--param name=value ...] [--trace] [--out=FILE]",
        "tools/cmd_run.cc", "plugins,out,force,jobs,isolate,episode_timeout",
        &run_run},
-      {"generate", "generate a scenario set (goals and the human's motion)",
-       "bis generate --count=N --seconds=S --fps=F --seed=K --out=DIR",
+      {"generate",
+       "generate a scenario set (goals, obstacles and the humans' motion)",
+       "bis generate --count=N --seconds=S --fps=F --seed=K [--humans=N] "
+       "[--obstacles=M] --out=DIR",
        "tools/cmd_generate.cc", "plugins,out,format", &run_generate},
       {"import-original",
        "convert the original benchmark's recorded scenarios (data_K.json)",
@@ -39,11 +41,11 @@ const std::vector<Command>& commands() {
       {"report", "an offline HTML page with the paper's figures for a result",
        "bis report RESULT --out=DIR [--scenarios=DIR] [--trace_robot=NAME] "
        "[--trace_methods=a,b] [--trace_scenario=NAME] [--force]",
-       "tools/cmd_report.cc", "plugins,out,force", &run_report},
+       "tools/cmd_report.cc", "plugins,out,force,scenarios", &run_report},
       {"replay", "an animated offline HTML view of one episode",
        "bis replay RESULT --episode=K|SCENARIO [--configuration=N|ID] "
        "--out=FILE.html [--scenarios=DIR] [--force]",
-       "tools/cmd_replay.cc", "plugins,out,force", &run_replay},
+       "tools/cmd_replay.cc", "plugins,out,force,scenarios", &run_replay},
       {"frontier",
        "trade-off points, frontiers, hybrid scores and areas of a result",
        "bis frontier RESULT [--format=text|json]", "tools/cmd_frontier.cc",

@@ -22,3 +22,7 @@ DEFINE_string(experiment, "",
               "Experiment file (text format; leaderboard: comma-separated, "
               "one track each, default the bundled table1 and paper "
               "experiments)");
+DEFINE_string(scenarios, "",
+              "Scenario file or folder to re-simulate traced episodes from "
+              "(default: the bundled folder named after the result's "
+              "experiment, else the paper's)");

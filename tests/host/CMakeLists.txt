@@ -26,6 +26,10 @@ bis_add_host_test(host_geometry_test SOURCES closest_points_test.cc)
 bis_add_host_test(host_cli_test SOURCES cli_test.cc)
 # Scenario validation (crowds, obstacles) and when human plugins load.
 bis_add_host_test(host_scenario_set_test SOURCES scenario_set_test.cc)
+# The scenario generator: the bundled sets byte for byte, crowds.
+bis_add_host_test(host_generator_test SOURCES generator_test.cc)
+# Worlds with several humans and obstacles, Theorem 1 per constraint.
+bis_add_host_test(host_crowd_episode_test SOURCES crowd_episode_test.cc)
 
 # Analysis, diff and export: the diff and export tests also run the binary.
 # Each carries the label host_<name> (ctest -L host_diff).

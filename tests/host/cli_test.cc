@@ -173,6 +173,36 @@ TEST(Cli, GenerateWritesAValidSetAndRefusesToReplaceIt) {
   EXPECT_EQ(serialize_deterministic(s), serialize_deterministic(s2));
 }
 
+TEST(Cli, GenerateCrowdsAndRejectsBadEntityCounts) {
+  const std::string dir = scratch_dir("cli_generate_crowd");
+  auto r = run_bis(
+      "generate --count=1 --seconds=1 --humans=2 --obstacles=1 --out=" + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  bis::v1::Scenario s;
+  read_proto(dir + "/scenario_000.binpb", &s);
+  ASSERT_EQ(s.agents_size(), 3);
+  EXPECT_EQ(s.agents(1).id(), "human_0");
+  EXPECT_EQ(s.agents(2).id(), "human_1");
+  EXPECT_EQ(s.agents(2).recorded_size(), 20);
+  ASSERT_EQ(s.obstacles_size(), 1);
+  EXPECT_TRUE(s.obstacles(0).shape().has_capsule());
+  r = run_bis("generate --humans=0 --out=" + dir + "/none");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(last_line(r.output),
+            "bis generate: --humans, --obstacles: expected at least one human "
+            "or obstacle, got --humans=0 --obstacles=0");
+  r = run_bis("generate --humans=20 --obstacles=13 --out=" + dir + "/many");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(last_line(r.output),
+            "bis generate: --humans, --obstacles: expected at most 32 humans "
+            "and obstacles together (the QP's constraint capacity), got 20 + "
+            "13");
+  r = run_bis("generate --obstacles=-1 --out=" + dir + "/negative");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(last_line(r.output),
+            "bis generate: --obstacles: expected a number >= 0, got -1");
+}
+
 // The benchmark is neither trivially safe nor stuck: without a safe
 // controller every model collides with the human somewhere in the paper's
 // set, and reaches goals.

@@ -20,7 +20,11 @@
 #include "bis/result.pb.h"
 #include "bis/scenario.pb.h"
 #include "io/proto_io.h"
+#include "loader/instances.h"
+#include "loader/plugin_registry.h"
 #include "report/plot.h"
+#include "report/replay_page.h"
+#include "report/report_page.h"
 #include "report/svg.h"
 #include "support/command.hpp"
 
@@ -266,6 +270,288 @@ TEST(ReportSvg, BarChartHasARowPerEntryWithItsNumbers) {
   EXPECT_DOUBLE_EQ(f.x_max, 1);
   const size_t rect = text.rfind("<rect", text.find("class=\"value\"", g));
   EXPECT_NEAR(number_attribute(text, rect, "width"), 0.6 * f.width, 0.01);
+}
+
+// Synthetic traced episodes for the replay, on ball2d with SSA (d_min 2).
+struct Synthetic {
+  Synthetic() {
+    registry_.load_directory(std::string(BIS_BUILD_DIR) + "/lib/bis/plugins");
+    config_.robot = &registry_.get("ball2d", BIS_KIND_ROBOT);
+    config_.controller = &registry_.get("ssa", BIS_KIND_CONTROLLER);
+    nx_ = RobotModel(*config_.robot, config_.robot_params).state_dim();
+  }
+  ReplayData data(const bis::v1::Episode& episode) const {
+    return replay_data(config_, episode, 0.05, episode.scenario());
+  }
+
+  // The robot moving along x, the columns every trace has; no human.
+  bis::v1::Episode traced(int frames) const {
+    bis::v1::Episode e;
+    e.set_scenario("synthetic");
+    auto* t = e.mutable_trace();
+    t->set_frame_count(frames);
+    t->set_state_dim(nx_);
+    for (int f = 0; f < frames; ++f) {
+      for (int i = 0; i < nx_; ++i) t->add_robot_state(i == 0 ? 0.5 * f : 0);
+      for (const double v : {4.0, 1.0, 0.0}) t->add_robot_goal(v);
+      for (const double v : {0.5 * f, 0.25, 0.0}) t->add_robot_point(v);
+      for (const double v : {1.0, 1.5, 0.0}) t->add_obstacle_point(v);
+      for (const double v : {0.5 * f, 0.0, 0.0}) t->add_end_effector(v);
+      t->add_phi(-1 + f);
+      t->add_distance(2 - 0.25 * f);
+      t->add_distance_rate(-0.5);
+      t->add_intervened(f == 1);
+    }
+    return e;
+  }
+
+  // The one-human world: the human at (5 - f, 5).
+  bis::v1::Episode legacy(int frames) const {
+    bis::v1::Episode e = traced(frames);
+    for (int f = 0; f < frames; ++f)
+      for (const double v : {5.0 - f, 5.0, 0.0, -1.0, 0.0, 0.0})
+        e.mutable_trace()->add_human_state(v);
+    return e;
+  }
+
+  // Entity k at frame f is centred at (1.5 k + 0.25 f, 2 - k + 0.125 f^2),
+  // with velocities no position could be mistaken for.
+  static void add_entities(bis::v1::Episode* e, int count) {
+    auto* t = e->mutable_trace();
+    t->set_entity_count(count);
+    for (uint32_t f = 0; f < t->frame_count(); ++f)
+      for (int k = 0; k < count; ++k)
+        for (const double v : {1.5 * k + 0.25 * f, 2.0 - k + 0.125 * f * f, 0.7,
+                               9.0 + k, 8.0 + f, 7.0})
+          t->add_entity_state(v);
+  }
+
+  // Two humans (radius 0.3 and a point) and a moving box; critical
+  // entities 2, 0, 1 and nearest 2, 2, 0; human 0 hit at frame 1.
+  bis::v1::Episode crowd() const {
+    bis::v1::Episode e = traced(3);
+    add_entities(&e, 3);
+    for (const double v : {0.0, 2.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.125, 0.0, 0.0,
+                           0.0, 0.0, 0.5, 2.5, 0.0, 0.0, 0.0, 0.0})
+      e.mutable_trace()->add_human_state(v);  // human 0's, as the world writes
+    for (const uint32_t c : {2, 0, 1})
+      e.mutable_trace()->add_critical_entity(c);
+    for (const uint32_t n : {2, 2, 0}) e.mutable_trace()->add_nearest_entity(n);
+    auto* h0 = e.add_entities();
+    h0->set_id("h0");
+    h0->set_kind(bis::v1::EntityResult::REPLAYED_HUMAN);
+    h0->mutable_shape()->mutable_sphere()->set_radius(0.3);
+    h0->set_collisions(1);
+    h0->add_hit_frames(1);
+    h0->set_critical_frames(1);
+    auto* h1 = e.add_entities();
+    h1->set_id("h1");
+    h1->set_kind(bis::v1::EntityResult::INTERACTIVE_HUMAN);
+    h1->mutable_shape()->mutable_sphere()->set_radius(0);
+    h1->set_critical_frames(1);
+    auto* box = e.add_entities();
+    box->set_id("box<0>");
+    box->set_kind(bis::v1::EntityResult::SCRIPTED_OBSTACLE);
+    auto* b = box->mutable_shape()->mutable_box();
+    b->mutable_half_extents()->set_x(0.4);
+    b->mutable_half_extents()->set_y(0.25);
+    b->mutable_half_extents()->set_z(1);
+    b->set_yaw(0.5);
+    box->set_critical_frames(1);
+    return e;
+  }
+
+  // No human: a vertical pillar and a tilted moving capsule.
+  bis::v1::Episode obstacles_only() const {
+    bis::v1::Episode e = traced(3);
+    add_entities(&e, 2);
+    for (const uint32_t c : {1, 1, 0})
+      e.mutable_trace()->add_critical_entity(c);
+    for (const uint32_t n : {0, 1, 1}) e.mutable_trace()->add_nearest_entity(n);
+    auto* pillar = e.add_entities();
+    pillar->set_id("pillar");
+    pillar->set_kind(bis::v1::EntityResult::STATIC_OBSTACLE);
+    auto* c = pillar->mutable_shape()->mutable_capsule();
+    c->set_radius(0.3);
+    c->mutable_half_axis()->set_z(1);
+    auto* bar = e.add_entities();
+    bar->set_id("bar");
+    bar->set_kind(bis::v1::EntityResult::SCRIPTED_OBSTACLE);
+    c = bar->mutable_shape()->mutable_capsule();
+    c->set_radius(0.2);
+    c->mutable_half_axis()->set_x(0.3);
+    c->mutable_half_axis()->set_y(0.4);
+    c->mutable_half_axis()->set_z(0.5);
+    return e;
+  }
+
+  PluginRegistry registry_;
+  ConfigSpec config_;
+  int nx_ = 0;
+};
+
+// The JSON a replay page embeds.
+std::string embedded(const std::string& html) {
+  const std::string open = "id=\"replay-data\">";
+  const size_t start = html.find(open);
+  EXPECT_NE(start, std::string::npos);
+  if (start == std::string::npos) return "";
+  const size_t from = start + open.size();
+  return html.substr(from, html.find("</script>", from) - from);
+}
+
+// The one-human world's data: exactly the columns and keys of the page
+// before there were entities (no entity key at all).
+TEST(Replay, OneHumanWorldKeepsItsData) {
+  const Synthetic s;
+  const ReplayData d = s.data(s.legacy(2));
+  EXPECT_TRUE(d.entities.empty());
+  EXPECT_EQ(d.human, (std::vector<double>{5, 5, 4, 5}));
+  EXPECT_EQ(embedded(replay_html(d)),
+            "{\"title\":\"synthetic\",\"dt\":0.05,\"frames\":2,\"dmin\":2,"
+            "\"radius\":[0],\"bodies\":[0,0,0,0,0.5,0,0.5,0],"
+            "\"human\":[5,5,4,5],\"goal\":[4,1,4,1],\"cr\":[0,0.25,0.5,0.25],"
+            "\"co\":[1,1.5,1,1.5],\"ee\":[0,0,0.5,0],\"phi\":[-1,0],"
+            "\"d\":[2,1.75],\"rate\":[-0.5,-0.5],\"intervened\":[0,1]}");
+  const std::string html = replay_html(d);
+  EXPECT_EQ(count(html, "id=\"entities\""), 0);
+  EXPECT_NE(html.find("orange dot: the human, dashed circle: d_min around "
+                      "it"),
+            std::string::npos);
+}
+
+TEST(Replay, EntitiesCarryTheirShapesPositionsAndCriticalIndex) {
+  const Synthetic s;
+  const ReplayData d = s.data(s.crowd());
+  ASSERT_EQ(d.entities.size(), 3u);
+  EXPECT_TRUE(d.human.empty());
+  EXPECT_EQ(d.critical_entity, (std::vector<int>{2, 0, 1}));
+  EXPECT_EQ(d.nearest_entity, (std::vector<int>{2, 2, 0}));
+  const ReplayEntity& box = d.entities[2];
+  EXPECT_EQ(box.shape, "box");
+  EXPECT_FALSE(box.human);
+  EXPECT_EQ(box.xy, (std::vector<double>{3, 0, 3.25, 0.125, 3.5, 0.5}));
+  EXPECT_DOUBLE_EQ(box.half_length, 0.4);
+  EXPECT_DOUBLE_EQ(box.half_width, 0.25);
+  EXPECT_DOUBLE_EQ(box.corner, 0);
+  EXPECT_DOUBLE_EQ(box.angle, 0.5);
+  EXPECT_EQ(d.entities[0].shape, "sphere");
+  EXPECT_TRUE(d.entities[0].human);
+  EXPECT_EQ(d.entities[1].shape, "point");
+  EXPECT_EQ(d.entities[1].xy,
+            (std::vector<double>{1.5, 1, 1.75, 1.125, 2, 1.5}));
+
+  const std::string html = replay_html(d);
+  const std::string json = embedded(html);
+  EXPECT_NE(json.find("{\"id\":\"h0\",\"kind\":\"replayed_human\","
+                      "\"shape\":\"sphere\",\"human\":true,\"l\":0.3,"
+                      "\"w\":0.3,\"rx\":0.3,\"angle\":0,\"hits\":[1],"
+                      "\"xy\":[0,2,0.25,2.125,0.5,2.5]}"),
+            std::string::npos)
+      << json;
+  EXPECT_NE(json.find("{\"id\":\"h1\",\"kind\":\"interactive_human\","
+                      "\"shape\":\"point\",\"human\":true,\"l\":0,\"w\":0,"
+                      "\"rx\":0,\"angle\":0,\"hits\":[],"
+                      "\"xy\":[1.5,1,1.75,1.125,2,1.5]}"),
+            std::string::npos)
+      << json;
+  // The id cannot end the script ("<" is kept, "</" would be split).
+  EXPECT_NE(json.find("{\"id\":\"box<0>\",\"kind\":\"scripted_obstacle\","
+                      "\"shape\":\"box\",\"human\":false,\"l\":0.4,"
+                      "\"w\":0.25,\"rx\":0,\"angle\":0.5,\"hits\":[],"
+                      "\"xy\":[3,0,3.25,0.125,3.5,0.5]}"),
+            std::string::npos)
+      << json;
+  EXPECT_NE(json.find(",\"human\":[],"), std::string::npos);
+  EXPECT_NE(json.find(",\"critical\":[2,0,1],\"nearest\":[2,2,0]}"),
+            std::string::npos)
+      << json;
+  // The legend table: one row per entity, ids escaped.
+  EXPECT_EQ(count(html, "<tr data-entity="), 3);
+  EXPECT_NE(html.find("<tr data-entity=\"2\"><td>2</td><td>box&lt;0&gt;</td>"
+                      "<td>scripted obstacle</td><td>box, half extents (0.4, "
+                      "0.25, 1), yaw 0.5</td><td>0</td><td></td><td>1</td>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<td>h0</td><td>replayed human</td><td>sphere, radius "
+                      "0.3</td><td>1</td><td>1</td><td>1</td>"),
+            std::string::npos);
+}
+
+// Without a human (human_state empty) the replay and the report's top view
+// draw the obstacles; a vertical pillar is a circle, a tilted capsule a
+// stadium along its projected axis.
+TEST(Replay, ObstaclesOnlyEpisodeRenders) {
+  const Synthetic s;
+  const bis::v1::Episode episode = s.obstacles_only();
+  ASSERT_EQ(episode.trace().human_state_size(), 0);
+  const ReplayData d = s.data(episode);
+  ASSERT_EQ(d.entities.size(), 2u);
+  const ReplayEntity& pillar = d.entities[0];
+  EXPECT_EQ(pillar.shape, "capsule");
+  EXPECT_DOUBLE_EQ(pillar.half_length, 0.3);
+  EXPECT_DOUBLE_EQ(pillar.half_width, 0.3);
+  EXPECT_DOUBLE_EQ(pillar.corner, 0.3);
+  EXPECT_DOUBLE_EQ(pillar.angle, 0);
+  const ReplayEntity& bar = d.entities[1];
+  EXPECT_DOUBLE_EQ(bar.half_length, 0.5 + 0.2);
+  EXPECT_DOUBLE_EQ(bar.half_width, 0.2);
+  EXPECT_DOUBLE_EQ(bar.corner, 0.2);
+  EXPECT_DOUBLE_EQ(bar.angle, std::atan2(0.4, 0.3));
+  const std::string json = embedded(replay_html(d));
+  EXPECT_NE(json.find("\"id\":\"bar\",\"kind\":\"scripted_obstacle\","
+                      "\"shape\":\"capsule\",\"human\":false,\"l\":0.7,"
+                      "\"w\":0.2,\"rx\":0.2,\"angle\":0.927295"),
+            std::string::npos)
+      << json;
+  EXPECT_NE(json.find("\"critical\":[1,1,0],\"nearest\":[0,1,1]"),
+            std::string::npos);
+
+  // The report's top view of the same episode, and of the crowd: no human
+  // path without a human; one per human otherwise.
+  bis::v1::ResultFile result;
+  for (const auto& [e, humans] : {std::pair{episode, 0}, {s.crowd(), 2}}) {
+    ReportData data;
+    data.robot = "ball2d";
+    data.scenario = "synthetic";
+    data.frame_period = 0.05;
+    data.episodes.push_back(
+        {.method = "ssa", .configuration = 0, .episode = e});
+    const std::string html = report_html(result, data);
+    const std::vector<std::string> views = plots(html);
+    std::string top;
+    for (const auto& v : views)
+      if (v.find("id=\"paths-ssa\"") != std::string::npos) top = v;
+    ASSERT_FALSE(top.empty());
+    int human_paths = 0, obstacle_points = 0;
+    for (const SeriesTag& tag : series_of(top)) {
+      if (tag.role == "path human") {
+        ++human_paths;
+        EXPECT_EQ(tag.count, 3) << tag.name;
+      }
+      if (tag.role == "obstacles") obstacle_points = tag.count;
+    }
+    EXPECT_EQ(human_paths, humans);
+    EXPECT_EQ(obstacle_points, humans ? 1 : 2);
+  }
+}
+
+// A trace that does not match its episode is refused, not read past.
+TEST(Replay, MismatchedColumnsAreRefused) {
+  const Synthetic s;
+  bis::v1::Episode e = s.crowd();
+  e.mutable_trace()->set_entity_count(2);
+  EXPECT_THROW(s.data(e), AnalysisError);
+  e = s.crowd();
+  e.mutable_trace()->set_critical_entity(1, 3);
+  EXPECT_THROW(s.data(e), AnalysisError);
+  e = s.crowd();
+  e.mutable_trace()->mutable_entity_state()->RemoveLast();
+  EXPECT_THROW(s.data(e), AnalysisError);
+  // The one-human world without its human.
+  EXPECT_THROW(s.data(s.traced(3)), AnalysisError);
+  // No trace.
+  e.clear_trace();
+  EXPECT_THROW(s.data(e), AnalysisError);
 }
 
 // The pages built once from a small sweep, opened in Chromium.
@@ -692,6 +978,98 @@ TEST_F(ReportBrowser, ReplayFrameCounterAdvancesWhenPlaying) {
   std::filesystem::remove(png);
   chromium("file://" + *dir_ + "/replay_scara.html#autoplay",
            "--screenshot=" + png, "replay_png");
+  expect_png(png);
+}
+
+// The crowd's page in the browser: every entity drawn where the data puts
+// it, the frame's critical one outlined with d_min around it, a hit
+// flagged, and the view covering them all.
+TEST_F(ReportBrowser, ReplayDrawsEveryEntityAndTheCriticalOne) {
+  const Synthetic pages;
+  const std::string page = *dir_ + "/replay_crowd.html";
+  {
+    std::ofstream out(page);
+    out << replay_html(pages.data(pages.crowd()));
+  }
+  const std::string still =
+      chromium("file://" + page, "--dump-dom", "crowd_still");
+  EXPECT_EQ(frame_of(still), 0);
+  EXPECT_EQ(count(still, "<g class=\"entity "), 3);
+  EXPECT_EQ(count(still, "<g class=\"entity human\""), 2);
+  EXPECT_EQ(count(still, "class=\"entity-label\""), 3);
+  EXPECT_NE(still.find(">box&lt;0&gt;</text>"), std::string::npos);
+  // Frame 0: the box (entity 2) is critical and at (3, 0).
+  const std::regex critical(
+      "<g class=\"entity [a-z]+\" data-entity=\"(\\d)\"[^>]* "
+      "transform=\"translate\\(([^,]+),([^)]+)\\) rotate\\(([^)]+)\\)\" "
+      "data-critical=\"true\"");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(still, m, critical)) << still;
+  EXPECT_EQ(m[1].str(), "2");
+  EXPECT_DOUBLE_EQ(std::stod(m[2].str()), 3);
+  EXPECT_DOUBLE_EQ(std::stod(m[3].str()), 0);
+  EXPECT_NEAR(std::stod(m[4].str()), -0.5 * 180 / M_PI, 1e-9);
+  EXPECT_EQ(count(still, "data-critical=\"true\""), 1);
+  // d_min around it: the box grown by d_min = 2 on every side.
+  const size_t dmin = still.find("id=\"dmin\"");
+  ASSERT_NE(dmin, std::string::npos);
+  const size_t dmin_tag = still.rfind('<', dmin);
+  EXPECT_EQ(attribute(still, dmin_tag, "visibility"), "visible");
+  EXPECT_DOUBLE_EQ(number_attribute(still, dmin_tag, "width"), 2 * 2.4);
+  EXPECT_DOUBLE_EQ(number_attribute(still, dmin_tag, "height"), 2 * 2.25);
+  EXPECT_DOUBLE_EQ(number_attribute(still, dmin_tag, "rx"), 2);
+  EXPECT_NE(attribute(still, dmin_tag, "transform").find("translate(3,0)"),
+            std::string::npos);
+  for (const char* id : {"id=\"closest\"", "id=\"goal\"", "class=\"body\""})
+    EXPECT_NE(still.find(id), std::string::npos) << id;
+  EXPECT_EQ(still.find("id=\"human\""), std::string::npos);
+  // The view box holds every entity with its d_min outline at every frame.
+  std::smatch vb;
+  ASSERT_TRUE(std::regex_search(
+      still, vb, std::regex("viewBox=\"([^ ]+) ([^ ]+) ([^ ]+) ([^\"]+)\"")));
+  const double vx = std::stod(vb[1].str()), vy = std::stod(vb[2].str());
+  const double vw = std::stod(vb[3].str()), vh = std::stod(vb[4].str());
+  for (const double x : {0.0, 0.5, 1.5, 2.0, 3.0, 3.5}) {
+    EXPECT_LT(vx, x - 2);
+    EXPECT_GT(vx + vw, x + 2);
+  }
+  for (const double y : {0.0, 0.5, 1.0, 1.5, 2.0, 2.5}) {
+    EXPECT_LT(vy, -y - 2);
+    EXPECT_GT(vy + vh, -y + 2);
+  }
+
+  // Played to the end (frame 2): entity 1 is critical, the box at
+  // (3.5, 0.5), human 0 still flagged for its hit at frame 1.
+  const std::string end =
+      chromium("file://" + page + "#autoplay", "--dump-dom", "crowd_play");
+  EXPECT_EQ(frame_of(end), 2);
+  ASSERT_TRUE(std::regex_search(end, m, critical));
+  EXPECT_EQ(m[1].str(), "1");
+  // (The DOM's serialisation of "<" in an attribute varies by version.)
+  EXPECT_TRUE(std::regex_search(
+      end, std::regex("data-entity=\"2\" data-id=\"[^\"]+\" "
+                      "transform=\"translate\\(3\\.5,-0\\.5\\)")));
+  EXPECT_TRUE(std::regex_search(
+      end, std::regex("data-entity=\"0\"[^>]*data-hit=\"true\"")));
+  EXPECT_EQ(count(end, "data-hit=\"true\""), 1);
+  EXPECT_NE(end.find("critical: h1"), std::string::npos);
+  EXPECT_NE(end.find("nearest: h0"), std::string::npos);
+
+  // Obstacles only.
+  const std::string bare = *dir_ + "/replay_obstacles.html";
+  {
+    std::ofstream out(bare);
+    out << replay_html(pages.data(pages.obstacles_only()));
+  }
+  const std::string dom =
+      chromium("file://" + bare + "#autoplay", "--dump-dom", "obstacles_play");
+  EXPECT_EQ(frame_of(dom), 2);
+  EXPECT_EQ(count(dom, "<g class=\"entity obstacle\""), 2);
+  EXPECT_EQ(count(dom, "data-critical=\"true\""), 1);
+
+  const std::string png = *shots_ + "/replay_crowd.png";
+  std::filesystem::remove(png);
+  chromium("file://" + page, "--screenshot=" + png, "crowd_png");
   expect_png(png);
 }
 

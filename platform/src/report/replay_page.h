@@ -1,7 +1,10 @@
 // The episode replay: one offline HTML file with the traced episode as
 // JSON and a small hand-written player (play, pause, speed, scrubber) that
 // draws the robot's bodies, the human, the goals, the d_min circle and the
-// closest-point segment from above, coloured by phi.
+// closest-point segment from above, coloured by phi. In a world with several
+// humans or obstacles it draws every one of them with its shape and id,
+// outlines the controller's critical one of each frame and puts the d_min
+// outline around it.
 #ifndef BIS_HOST_REPORT_REPLAY_PAGE_H_
 #define BIS_HOST_REPORT_REPLAY_PAGE_H_
 
@@ -13,6 +16,28 @@
 
 namespace bis::host {
 
+/// A human or obstacle of a world with several of them, as the player draws
+/// it from above: a rectangle with rounded corners about the entity's
+/// centre, turned by `angle`. A sphere (a human of radius r) is a circle
+/// (r, r, corner r); a capsule's projection is a stadium (|half_axis_xy| + r,
+/// r, corner r: a vertical pillar is a circle of its radius); a box is its
+/// x-y rectangle (half extents x, y, corner 0, turned by its yaw). A point
+/// (a human of radius 0) has size 0 and is drawn as the human marker.
+struct ReplayEntity {
+  std::string id;
+  bis::v1::EntityResult::Kind kind = bis::v1::EntityResult::KIND_UNSPECIFIED;
+  std::string shape;  // "point", "sphere", "capsule" or "box"
+  std::string size;   // the shape's dimensions, as the legend prints them
+  bool human = false;
+  double half_length = 0;            // along the turned x axis (m)
+  double half_width = 0;             // across it (m)
+  double corner = 0;                 // radius of the rounded corners (m)
+  double angle = 0;                  // rad, counterclockwise about z
+  std::vector<double> xy;            // the centre: x, y per frame
+  std::vector<uint32_t> hit_frames;  // EntityResult.hit_frames
+  double collisions = 0, critical_frames = 0;
+};
+
 /// Everything the player draws, per frame, in world coordinates (x, y).
 struct ReplayData {
   std::string title;
@@ -22,18 +47,25 @@ struct ReplayData {
   std::vector<double> body_radius;  // per body
   /// Per frame, per body: ax, ay, bx, by.
   std::vector<double> bodies;
-  std::vector<double> human;           // x, y per frame
+  std::vector<double> human;           // x, y per frame (one-human world)
   std::vector<double> robot_goal;      // x, y per frame
   std::vector<double> robot_point;     // c_r: x, y per frame
   std::vector<double> obstacle_point;  // c_o: x, y per frame
   std::vector<double> end_effector;    // x, y per frame
   std::vector<double> phi, distance, distance_rate;
   std::vector<bool> intervened;
+  /// Worlds with several humans or obstacles (Episode.entities non-empty;
+  /// `human` is then empty): every entity in entity order, and per frame the
+  /// index of the controller's critical entity and of the nearest one (-1
+  /// when the trace does not say).
+  std::vector<ReplayEntity> entities;
+  std::vector<int> critical_entity, nearest_entity;
 };
 
 /// The replay data of a traced episode: the robot plugin of `config` gives
 /// the body poses of each frame's state. Throws AnalysisError when the
-/// episode has no trace.
+/// episode has no trace or a trace whose columns do not match its frames
+/// (or, with entities, its entity count).
 ReplayData replay_data(const ConfigSpec& config,
                        const bis::v1::Episode& episode, double frame_period,
                        const std::string& title);

@@ -20,6 +20,7 @@ using svg::escape;
 using svg::num;
 
 constexpr const char* kHumanColor = "#e67e22";
+constexpr const char* kObstacleColor = "#7f8c8d";
 
 const char* kStyle = R"(<style>
 body{font-family:system-ui,-apple-system,"Segoe UI",Helvetica,Arial,sans-serif;
@@ -378,9 +379,16 @@ std::string profile_plot(const ReportData& data, const std::string& id,
   return render_plot(plot);
 }
 
-// The robot's end-effector path and the human's, seen from above.
+// The robot's end-effector path and the human's, seen from above; in a
+// world with several humans or obstacles every human's path and every
+// obstacle's centre (and path, when it moves). A column shorter than the
+// frames (no human: no human_state) is left out rather than read past.
 Plot top_view(const TracedEpisode& t, const std::string& robot) {
   const auto& trace = t.episode.trace();
+  const uint32_t frames = trace.frame_count();
+  const auto covers = [&](int size, uint32_t width) {
+    return static_cast<uint64_t>(size) >= uint64_t{width} * frames;
+  };
   Plot plot;
   plot.id = "paths-" + t.method;
   plot.title = t.method + " on " + robot;
@@ -389,22 +397,64 @@ Plot top_view(const TracedEpisode& t, const std::string& robot) {
   plot.width = 520;
   plot.height = 440;
   plot.equal_aspect = true;
-  Series human{.name = "human",
-               .role = "path human",
-               .kind = SeriesKind::kLine,
-               .color = kHumanColor,
-               .width = 1.6};
-  for (uint32_t f = 0; f < trace.frame_count(); ++f)
-    human.data.emplace_back(trace.human_state(6 * f),
-                            trace.human_state(6 * f + 1));
+  std::vector<Series> others;  // humans, then obstacles
+  bool any_human = false, any_obstacle = false;
+  const uint32_t ne = trace.entity_count();
+  if (ne > 0 && covers(trace.entity_state_size(), 6 * ne)) {
+    Series centres{.name = "obstacles",
+                   .role = "obstacles",
+                   .kind = SeriesKind::kPoints,
+                   .color = kObstacleColor,
+                   .width = 4};
+    for (uint32_t k = 0; k < ne; ++k) {
+      const bis::v1::EntityResult* entity =
+          k < static_cast<uint32_t>(t.episode.entities_size())
+              ? &t.episode.entities(static_cast<int>(k))
+              : nullptr;
+      const bool human =
+          entity &&
+          (entity->kind() == bis::v1::EntityResult::REPLAYED_HUMAN ||
+           entity->kind() == bis::v1::EntityResult::INTERACTIVE_HUMAN);
+      Series path{.name = entity ? entity->id() : "entity " + std::to_string(k),
+                  .role = human ? "path human" : "path obstacle",
+                  .kind = SeriesKind::kLine,
+                  .color = human ? kHumanColor : kObstacleColor,
+                  .width = human ? 1.6 : 1.2};
+      bool moves = false;
+      for (uint32_t f = 0; f < frames; ++f) {
+        const int at = static_cast<int>(6 * (f * ne + k));
+        path.data.emplace_back(trace.entity_state(at),
+                               trace.entity_state(at + 1));
+        moves = moves || path.data.back() != path.data.front();
+      }
+      if (!human && !path.data.empty())
+        centres.data.push_back(path.data.front());
+      any_human = any_human || human;
+      any_obstacle = any_obstacle || !human;
+      if (human || moves) others.push_back(std::move(path));
+    }
+    if (!centres.data.empty()) others.push_back(std::move(centres));
+  } else if (covers(trace.human_state_size(), 6)) {
+    Series human{.name = "human",
+                 .role = "path human",
+                 .kind = SeriesKind::kLine,
+                 .color = kHumanColor,
+                 .width = 1.6};
+    for (uint32_t f = 0; f < frames; ++f)
+      human.data.emplace_back(trace.human_state(6 * f),
+                              trace.human_state(6 * f + 1));
+    others.push_back(std::move(human));
+    any_human = true;
+  }
   Series path{.name = t.method,
               .role = "path robot",
               .kind = SeriesKind::kLine,
               .color = method_color(t.method),
               .width = 2};
-  for (uint32_t f = 0; f < trace.frame_count(); ++f)
-    path.data.emplace_back(trace.end_effector(3 * f),
-                           trace.end_effector(3 * f + 1));
+  if (covers(trace.end_effector_size(), 3))
+    for (uint32_t f = 0; f < frames; ++f)
+      path.data.emplace_back(trace.end_effector(3 * f),
+                             trace.end_effector(3 * f + 1));
   // Each goal once, in the order the robot had it.
   Series goals{.name = "goals",
                .role = "goals",
@@ -412,16 +462,23 @@ Plot top_view(const TracedEpisode& t, const std::string& robot) {
                .color = "#222",
                .opacity = 0.8,
                .width = 4};
-  for (uint32_t f = 0; f < trace.frame_count(); ++f) {
-    const std::pair<double, double> g{trace.robot_goal(3 * f),
-                                      trace.robot_goal(3 * f + 1)};
-    if (std::find(goals.data.begin(), goals.data.end(), g) == goals.data.end())
-      goals.data.push_back(g);
-  }
-  plot.series = {std::move(human), std::move(path), std::move(goals)};
-  plot.legend = {{"robot (end effector)", method_color(t.method)},
-                 {"human", kHumanColor},
-                 {"robot goals", "#222", SeriesKind::kPoints, 0.8}};
+  if (covers(trace.robot_goal_size(), 3))
+    for (uint32_t f = 0; f < frames; ++f) {
+      const std::pair<double, double> g{trace.robot_goal(3 * f),
+                                        trace.robot_goal(3 * f + 1)};
+      if (std::find(goals.data.begin(), goals.data.end(), g) ==
+          goals.data.end())
+        goals.data.push_back(g);
+    }
+  plot.series = std::move(others);
+  plot.series.push_back(std::move(path));
+  plot.series.push_back(std::move(goals));
+  plot.legend = {{"robot (end effector)", method_color(t.method)}};
+  if (any_human)
+    plot.legend.push_back({ne > 0 ? "humans" : "human", kHumanColor});
+  if (any_obstacle)
+    plot.legend.push_back({"obstacles", kObstacleColor, SeriesKind::kPoints});
+  plot.legend.push_back({"robot goals", "#222", SeriesKind::kPoints, 0.8});
   return plot;
 }
 

@@ -50,7 +50,16 @@ std::vector<const Plugin*> plugins_used(const PluginRegistry& registry,
     add(c.robot());
     add(c.controller());
   }
-  if (result.options().human_mode() == bis::v1::Options::INTERACTIVE) {
+  // Interactive humans are made of these plugins, whether the experiment's
+  // human_mode or a scenario's own human asked for them.
+  bool interactive =
+      result.options().human_mode() == bis::v1::Options::INTERACTIVE;
+  for (const auto& e : result.episodes()) {
+    for (const auto& en : e.entities())
+      interactive |= en.kind() == bis::v1::EntityResult::INTERACTIVE_HUMAN;
+    if (interactive) break;
+  }
+  if (interactive) {
     for (const char* n : {"ball2d", "ball3d", "heuristic_human", "ssa"}) add(n);
   }
   return out;

@@ -317,6 +317,9 @@ int EpisodeStepper::frame() const { return state_->t; }
 int EpisodeStepper::frame_count() const { return state_->frames; }
 void EpisodeStepper::step() { state_->step(); }
 void EpisodeStepper::finish() { state_->finish(); }
+EpisodeStepper::ControlView EpisodeStepper::last_control() const {
+  return {&state_->call.input, &state_->call.output, &state_->order};
+}
 
 namespace {
 

@@ -4,8 +4,10 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "bis/experiment.pb.h"
+#include "bis/plugin_abi.h"
 #include "bis/result.pb.h"
 #include "bis/scenario.pb.h"
 #include "loader/params.h"
@@ -92,6 +94,16 @@ class EpisodeStepper {
   void step();
   /// Writes metrics and timing and marks the episode OK.
   void finish();
+
+  /// The robot controller's call of the last step(), valid until the next:
+  /// its input (the pairs nearest first), its output, and order[i], the
+  /// entity (human or obstacle, in scenario order) of pairs[i].
+  struct ControlView {
+    const bis_control_input* input = nullptr;
+    const bis_control_output* output = nullptr;
+    const std::vector<int>* order = nullptr;
+  };
+  ControlView last_control() const;
 
  private:
   struct State;
