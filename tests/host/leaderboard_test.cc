@@ -78,6 +78,13 @@ TEST(Leaderboard, PrintsEveryTrackWithItsStatisticsAndReusesResults) {
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("Track two: two"), std::string::npos);
+  // One correlation line per model and track (2 x 2).
+  size_t lines = 0;
+  for (size_t at = r.output.find("\n  efficiency-safety correlation ");
+       at != std::string::npos;
+       at = r.output.find("\n  efficiency-safety correlation ", at + 1))
+    ++lines;
+  EXPECT_EQ(lines, 4u) << r.output;
   // Named for the experiments, so the headline leaderboard.md in a shared
   // results folder is never overwritten by a custom one.
   for (const char* f : {"one.binpb", "two.binpb", "leaderboard_one+two.md",
@@ -112,6 +119,24 @@ TEST(Leaderboard, PrintsEveryTrackWithItsStatisticsAndReusesResults) {
       }
       EXPECT_NEAR(p_best + m.p_no_method(), 1.0, 1e-9) << m.robot();
       EXPECT_EQ(m.configurations_size(), 4);
+      // The efficiency-safety correlation: its interval and verdict agree.
+      EXPECT_LE(m.correlation_resamples(), t.resamples());
+      EXPECT_GE(m.p_negative_correlation(), 0.0);
+      EXPECT_LE(m.p_negative_correlation(), 1.0);
+      if (m.has_correlation_interval()) {
+        const auto& iv = m.correlation_interval();
+        EXPECT_LE(-1.0, iv.lo());
+        EXPECT_LE(iv.lo(), iv.hi());
+        EXPECT_LE(iv.hi(), 1.0);
+        EXPECT_GT(m.correlation_resamples(), 0u);
+        EXPECT_EQ(m.correlation_verdict(),
+                  iv.hi() < 0   ? "trade-off (negative correlation)"
+                  : iv.lo() > 0 ? "positive correlation"
+                                : "no significant correlation");
+      } else {
+        EXPECT_EQ(m.correlation_resamples(), 0u);
+        EXPECT_EQ(m.correlation_verdict(), "undefined");
+      }
     }
   }
   // bis frontier --format=json carries the same statistics per method.

@@ -1,7 +1,8 @@
 // The leaderboard's uncertainty statistics on hand-made data whose answer is
 // known: bootstrap intervals, P(best), probability of improvement, P(null),
-// the selection-corrected score, determinism, and building the samples
-// from a result file with replications.
+// the selection-corrected score, the efficiency-safety correlation,
+// determinism, and building the samples from a result file with
+// replications.
 #include "analysis/uncertainty.h"
 
 #include <gtest/gtest.h>
@@ -437,6 +438,10 @@ void expect_same(const ModelUncertainty& a, const ModelUncertainty& b) {
   }
   EXPECT_EQ(a.p_improvement, b.p_improvement);
   EXPECT_EQ(a.p_no_method, b.p_no_method);
+  EXPECT_EQ(a.efficiency_safety_correlation, b.efficiency_safety_correlation);
+  expect_same(a.correlation_interval, b.correlation_interval);
+  EXPECT_EQ(a.correlation_resamples, b.correlation_resamples);
+  EXPECT_EQ(a.p_negative_correlation, b.p_negative_correlation);
 }
 
 TEST(Determinism, SameSeedSameResultOtherSeedDiffers) {
@@ -458,9 +463,213 @@ TEST(Determinism, SameSeedSameResultOtherSeedDiffers) {
               c.methods[0].held_out_efficiency);
   EXPECT_NE(*a.methods[0].held_out_efficiency,
             *c.methods[0].held_out_efficiency);
+  ASSERT_TRUE(a.correlation_interval && c.correlation_interval);
+  EXPECT_NE(a.correlation_interval->lo, c.correlation_interval->lo);
   // The point estimates do not depend on the seed.
   EXPECT_EQ(a.methods[0].score, c.methods[0].score);
   EXPECT_EQ(a.configurations[0].efficiency, c.configurations[0].efficiency);
+  EXPECT_EQ(a.efficiency_safety_correlation, c.efficiency_safety_correlation);
+}
+
+// --- efficiency-safety correlation -----------------------------------------
+
+// Pearson's r by the one-pass textbook formula (not the two-pass one the
+// analysis uses), so agreement is not the same code twice.
+double textbook_pearson(const Row& x, const Row& y) {
+  const double n = static_cast<double>(x.size());
+  double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    sx += x[i];
+    sy += y[i];
+    sxx += x[i] * x[i];
+    syy += y[i] * y[i];
+    sxy += x[i] * y[i];
+  }
+  return (n * sxy - sx * sy) /
+         std::sqrt((n * sxx - sx * sx) * (n * syy - sy * sy));
+}
+
+// Per-scenario rows in which efficiency and safety are related through a
+// shared per-configuration level plus independent noise, and one incomplete
+// configuration far off the trend that must not count.
+ModelSamples correlated_model(int scenarios) {
+  boost::random::mt19937_64 rng(21);
+  Samples s;
+  const int a = s.method("a");
+  const int b = s.method("b");
+  for (int k = 0; k < 8; ++k) {
+    const double level = 0.5 * k;
+    Row eff = normal_row(scenarios, 2.0 + level, 1.0, rng);
+    Row safe = normal_row(scenarios, -1.0 - 0.4 * level, 0.6, rng);
+    for (auto& x : safe) x = std::min(x, 0.0);
+    s.add(k % 2 ? a : b, eff, Row(scenarios, 0.0), safe);
+  }
+  s.add(a, Row(scenarios, 50.0), Row(scenarios, 0.0), Row(scenarios, 0.0),
+        /*complete=*/false);
+  return s.get();
+}
+
+TEST(Correlation, EqualsAnIndependentPearsonROnTheSameResamples) {
+  constexpr int S = 25;
+  const ModelSamples samples = correlated_model(S);
+  UncertaintyOptions options;
+  options.resamples = 400;
+  options.seed = 5;
+  const auto u = analyze_uncertainty(samples, options);
+
+  // The point estimate: over the 8 complete configurations' means.
+  Row eff, safe;
+  for (size_t c = 0; c < samples.method_of.size(); ++c) {
+    if (!samples.complete[c]) continue;
+    eff.push_back(mean(samples.efficiency[c]));
+    safe.push_back(mean(samples.safety[c]));
+  }
+  ASSERT_EQ(eff.size(), 8u);
+  const double expected = textbook_pearson(eff, safe);
+  ASSERT_TRUE(u.efficiency_safety_correlation.has_value());
+  EXPECT_NEAR(*u.efficiency_safety_correlation, expected, 1e-12);
+  EXPECT_LT(expected, -0.5);  // the data are built with a trade-off
+  ASSERT_TRUE(pearson_correlation(eff, safe).has_value());
+  EXPECT_NEAR(*pearson_correlation(eff, safe), expected, 1e-12);
+
+  // The bootstrap: the documented resamples (S scenario indices per
+  // resample, uniform with replacement, from mt19937_64(seed)) redrawn here,
+  // and r of every resample's means.
+  boost::random::mt19937_64 engine(options.seed);
+  boost::random::uniform_int_distribution<int> pick(0, S - 1);
+  Row rs;
+  int negative = 0;
+  for (int r = 0; r < options.resamples; ++r) {
+    Row w(S, 0.0);
+    for (int i = 0; i < S; ++i) w[pick(engine)] += 1;
+    Row x, y;
+    for (size_t c = 0; c < samples.method_of.size(); ++c) {
+      if (!samples.complete[c]) continue;
+      double ex = 0, sy = 0;
+      for (int i = 0; i < S; ++i) {
+        ex += w[i] * samples.efficiency[c][i];
+        sy += w[i] * samples.safety[c][i];
+      }
+      x.push_back(ex / S);
+      y.push_back(sy / S);
+    }
+    rs.push_back(textbook_pearson(x, y));
+    negative += rs.back() < 0;
+  }
+  EXPECT_EQ(u.correlation_resamples, options.resamples);
+  EXPECT_DOUBLE_EQ(u.p_negative_correlation,
+                   static_cast<double>(negative) / options.resamples);
+  const Interval want = percentile_interval(rs, options.level);
+  ASSERT_TRUE(u.correlation_interval.has_value());
+  EXPECT_NEAR(u.correlation_interval->lo, want.lo, 1e-12);
+  EXPECT_NEAR(u.correlation_interval->hi, want.hi, 1e-12);
+  EXPECT_TRUE(contains(*u.correlation_interval, expected));
+}
+
+TEST(Correlation, PerfectlyRelatedConfigurationsGiveMinusOrPlusOne) {
+  // Safety an exact affine function of efficiency in every scenario of
+  // every configuration: so is every resample's mean, and r is -1 (or +1)
+  // in each.
+  for (const double slope : {-0.5, 0.5}) {
+    Samples s;
+    const int m = s.method("m");
+    for (int k = 0; k < 5; ++k) {
+      Row eff(30), safe(30);
+      for (int i = 0; i < 30; ++i) {
+        eff[i] = k + 0.25 * ((i * 7 + k) % 5);
+        safe[i] = slope * eff[i] - 10;
+      }
+      s.add(m, eff, Row(30, 0.0), safe);
+    }
+    const auto u = analyze_uncertainty(s.get());
+    const double sign = slope < 0 ? -1 : 1;
+    ASSERT_TRUE(u.efficiency_safety_correlation.has_value());
+    EXPECT_NEAR(*u.efficiency_safety_correlation, sign, 1e-12);
+    ASSERT_TRUE(u.correlation_interval.has_value());
+    EXPECT_NEAR(u.correlation_interval->lo, sign, 1e-12);
+    EXPECT_NEAR(u.correlation_interval->hi, sign, 1e-12);
+    EXPECT_EQ(u.correlation_resamples, 2000);
+    EXPECT_EQ(u.p_negative_correlation, slope < 0 ? 1.0 : 0.0);
+    EXPECT_EQ(correlation_verdict(u), slope < 0
+                                          ? CorrelationVerdict::kTradeOff
+                                          : CorrelationVerdict::kPositive);
+  }
+}
+
+TEST(Correlation, UncorrelatedMeansContainZero) {
+  // Safety -(e - 3)^2 of efficiency e = 1..5: r is exactly 0, and with
+  // constant rows every resample has the same means.
+  Samples s;
+  const int m = s.method("m");
+  for (int k = 1; k <= 5; ++k)
+    s.add(m, Row(10, k), Row(10, 0.0), Row(10, -(k - 3.0) * (k - 3.0)));
+  const auto u = analyze_uncertainty(s.get());
+  ASSERT_TRUE(u.efficiency_safety_correlation.has_value());
+  EXPECT_EQ(*u.efficiency_safety_correlation, 0.0);
+  ASSERT_TRUE(u.correlation_interval.has_value());
+  EXPECT_EQ(u.correlation_interval->lo, 0.0);
+  EXPECT_EQ(u.correlation_interval->hi, 0.0);
+  EXPECT_EQ(u.p_negative_correlation, 0.0);
+  EXPECT_EQ(correlation_verdict(u), CorrelationVerdict::kInconclusive);
+}
+
+TEST(Correlation, EmptyWithFewerThanThreeCompleteOrConstantMeans) {
+  // Four configurations, two of them incomplete: two complete is too few.
+  boost::random::mt19937_64 rng(2);
+  Samples few;
+  const int m = few.method("m");
+  for (int k = 0; k < 4; ++k)
+    few.add(m, normal_row(20, k, 1.0, rng), Row(20, 0.0),
+            normal_row(20, -k, 1.0, rng), /*complete=*/k < 2);
+  const auto u = analyze_uncertainty(few.get());
+  EXPECT_FALSE(u.efficiency_safety_correlation.has_value());
+  EXPECT_FALSE(u.correlation_interval.has_value());
+  EXPECT_EQ(u.correlation_resamples, 0);
+  EXPECT_EQ(u.p_negative_correlation, 0.0);
+  EXPECT_EQ(correlation_verdict(u), CorrelationVerdict::kUndefined);
+  // The other numbers are there all the same.
+  EXPECT_TRUE(u.methods[0].score.has_value());
+
+  // Enough configurations but one safety score for all: no correlation.
+  Samples flat;
+  const int f = flat.method("f");
+  for (int k = 0; k < 4; ++k)
+    flat.add(f, normal_row(20, k, 1.0, rng), Row(20, 0.0));
+  const auto v = analyze_uncertainty(flat.get());
+  EXPECT_FALSE(v.efficiency_safety_correlation.has_value());
+  EXPECT_FALSE(v.correlation_interval.has_value());
+
+  EXPECT_FALSE(pearson_correlation({1, 2}, {2, 1}).has_value());
+  EXPECT_FALSE(pearson_correlation({1, 2, 3}, {5, 5, 5}).has_value());
+  EXPECT_THROW(pearson_correlation({1, 2, 3}, {1, 2}), std::invalid_argument);
+  // No configurations at all.
+  Samples nothing;
+  nothing.method("m");
+  EXPECT_FALSE(analyze_uncertainty(nothing.get())
+                   .efficiency_safety_correlation.has_value());
+}
+
+TEST(Correlation, VerdictIsTheIntervalAgainstZero) {
+  ModelUncertainty u;
+  EXPECT_EQ(correlation_verdict(u), CorrelationVerdict::kUndefined);
+  u.correlation_interval = Interval{-0.75, -0.45};
+  EXPECT_EQ(correlation_verdict(u), CorrelationVerdict::kTradeOff);
+  u.correlation_interval = Interval{-0.6, 0.2};
+  EXPECT_EQ(correlation_verdict(u), CorrelationVerdict::kInconclusive);
+  u.correlation_interval = Interval{-0.6, 0.0};  // touches 0: contains it
+  EXPECT_EQ(correlation_verdict(u), CorrelationVerdict::kInconclusive);
+  u.correlation_interval = Interval{0.0, 0.3};
+  EXPECT_EQ(correlation_verdict(u), CorrelationVerdict::kInconclusive);
+  u.correlation_interval = Interval{0.1, 0.4};
+  EXPECT_EQ(correlation_verdict(u), CorrelationVerdict::kPositive);
+  EXPECT_STREQ(correlation_verdict_text(CorrelationVerdict::kTradeOff),
+               "trade-off (negative correlation)");
+  EXPECT_STREQ(correlation_verdict_text(CorrelationVerdict::kInconclusive),
+               "no significant correlation");
+  EXPECT_STREQ(correlation_verdict_text(CorrelationVerdict::kPositive),
+               "positive correlation");
+  EXPECT_STREQ(correlation_verdict_text(CorrelationVerdict::kUndefined),
+               "undefined");
 }
 
 TEST(Bootstrap, SmallDiscreteSample) {

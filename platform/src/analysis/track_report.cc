@@ -66,6 +66,50 @@ std::string header_line(const TrackAnalysis& t) {
          std::to_string(r.configurations_size()) + " configurations";
 }
 
+// The efficiency-safety correlation's numbers: "r = -0.62 [-0.75, -0.45],
+// P(r < 0) = 1.00" (a dash for what is undefined).
+std::string correlation_numbers(const ModelUncertainty& u) {
+  std::string out = "r = " + (u.efficiency_safety_correlation
+                                  ? fixed(*u.efficiency_safety_correlation)
+                                  : std::string("-"));
+  if (u.correlation_interval)
+    out += " [" + fixed(u.correlation_interval->lo) + ", " +
+           fixed(u.correlation_interval->hi) +
+           "], P(r < 0) = " + fixed(u.p_negative_correlation);
+  return out;
+}
+
+// What the verdict means for the trade-off, in a few words.
+const char* correlation_reading(CorrelationVerdict v) {
+  switch (v) {
+    case CorrelationVerdict::kTradeOff:
+      return "the more efficient configurations are the less safe";
+    case CorrelationVerdict::kInconclusive:
+      return "the interval contains 0, no trade-off detectable";
+    case CorrelationVerdict::kPositive:
+      return "efficiency and safety rise together";
+    case CorrelationVerdict::kUndefined:
+      break;
+  }
+  return "fewer than 3 complete configurations or constant means";
+}
+
+// The per-model line of the text: numbers, verdict, reading.
+std::string correlation_line(const ModelUncertainty& u) {
+  const CorrelationVerdict v = correlation_verdict(u);
+  if (v == CorrelationVerdict::kUndefined)
+    return std::string("efficiency-safety correlation undefined (") +
+           correlation_reading(v) + ")";
+  return "efficiency-safety correlation " + correlation_numbers(u) + ": " +
+         correlation_verdict_text(v) + "; " + correlation_reading(v);
+}
+
+int complete_configurations(const ModelUncertainty& u) {
+  int n = 0;
+  for (const auto& c : u.configurations) n += c.complete;
+  return n;
+}
+
 // The method index (into ModelUncertainty::methods) of an entry.
 int uncertainty_index(const TrackModel& m, const TrackEntry& e) {
   if (e.uncertainty == nullptr) return -1;
@@ -102,6 +146,7 @@ std::string track_text(const TrackAnalysis& t) {
              pad(fixed(p_best(e)), 9, true) + pad(held_out_text(e), 10, true) +
              "  " + paper_text(e) + "\n";
     }
+    out += "  " + correlation_line(*m.uncertainty) + "\n";
   }
   return out;
 }
@@ -193,6 +238,30 @@ std::string tracks_markdown(const std::vector<TrackAnalysis>& tracks) {
         out += "\n";
       }
     }
+    out +=
+        "\n### Efficiency and safety\n\nPearson r between the mean "
+        "efficiency and the mean safety score (<= 0, nearer 0 is safer) of "
+        "a model's complete configurations, its 95% interval over the same "
+        "bootstrap resamples, and P(r < 0). A negative r is the trade-off: "
+        "the more efficient configurations are the less safe (the paper "
+        "finds it with the passive human, and not with the interactive "
+        "one).\n\n| model | configurations | r | 95% interval | P(r < 0) | "
+        "verdict |\n|---|---:|---:|---|---:|---|\n";
+    for (const auto& m : t.models) {
+      const ModelUncertainty& u = *m.uncertainty;
+      std::string r = "-", iv = "-", p = "-";
+      if (u.efficiency_safety_correlation)
+        r = fixed(*u.efficiency_safety_correlation);
+      if (u.correlation_interval) {
+        iv = "[" + fixed(u.correlation_interval->lo) + ", " +
+             fixed(u.correlation_interval->hi) + "]";
+        p = fixed(u.p_negative_correlation);
+      }
+      out += "| " + m.robot->robot + " | " +
+             std::to_string(complete_configurations(u)) + " | " + r + " | " +
+             iv + " | " + p + " | " +
+             correlation_verdict_text(correlation_verdict(u)) + " |\n";
+    }
   }
   return out;
 }
@@ -221,6 +290,18 @@ bis::v1::Track track_message(const TrackAnalysis& t) {
     auto* board = out.add_models();
     board->set_robot(m.robot->robot);
     board->set_p_no_method(m.uncertainty->p_no_method);
+    const ModelUncertainty& mu = *m.uncertainty;
+    if (mu.efficiency_safety_correlation)
+      board->set_efficiency_safety_correlation(
+          *mu.efficiency_safety_correlation);
+    if (mu.correlation_interval)
+      set_interval(*mu.correlation_interval,
+                   board->mutable_correlation_interval());
+    board->set_correlation_resamples(
+        static_cast<uint32_t>(mu.correlation_resamples));
+    board->set_p_negative_correlation(mu.p_negative_correlation);
+    board->set_correlation_verdict(
+        correlation_verdict_text(correlation_verdict(mu)));
     const auto order = entry_order(m);
     for (size_t j : order) {
       const TrackEntry& e = m.entries[j];

@@ -1,7 +1,9 @@
 // The leaderboard's tracks as terminal text and as Markdown: every hybrid
 // score with its bootstrap interval, the paper's value beside it, each
-// method's probability of being best, its selection-corrected score, and the
-// probability of improvement between methods.
+// method's probability of being best, its selection-corrected score, the
+// probability of improvement between methods, and per model whether
+// efficiency and safety trade off (their correlation over the
+// configurations, with its interval).
 #ifndef BIS_HOST_ANALYSIS_TRACK_REPORT_H_
 #define BIS_HOST_ANALYSIS_TRACK_REPORT_H_
 
@@ -19,13 +21,16 @@ std::vector<size_t> entry_order(const TrackModel& model);
 
 /// One track as aligned text: per model a block with, per method, the
 /// hybrid score, its interval, P(null), P(best), the held-out score and the
-/// paper's value ("!" where the paper's value is outside what we measured).
+/// paper's value ("!" where the paper's value is outside what we measured),
+/// then the model's efficiency-safety correlation line: "efficiency-safety
+/// correlation r = R [LO, HI], P(r < 0) = P: VERDICT; READING".
 std::string track_text(const TrackAnalysis& track);
 
 /// Every track as one Markdown page: per track the score table with
 /// intervals and the paper's values, P(best), held-out scores, the
-/// configurations behind the scores, and per model the probability of
-/// improvement of every method over every other.
+/// configurations behind the scores, per model the probability of
+/// improvement of every method over every other, and a table of each
+/// model's efficiency-safety correlation with its verdict.
 std::string tracks_markdown(const std::vector<TrackAnalysis>& tracks);
 
 /// The track as a message (every number of the text and more: each

@@ -155,12 +155,73 @@ void fill(std::vector<TradeoffPoint>& points, const double* eff,
   }
 }
 
+// The Pearson correlation of x[index[i]] and y[index[i]] over the listed
+// entries (see pearson_correlation).
+std::optional<double> pearson(const double* x, const double* y,
+                              const std::vector<int>& index) {
+  const size_t n = index.size();
+  if (n < 3) return std::nullopt;
+  // Exactly constant data has no correlation; testing equality rather than
+  // a zero sum of squares keeps a mean's rounding from passing for spread.
+  bool x_varies = false, y_varies = false;
+  double sx = 0, sy = 0;
+  for (int i : index) {
+    x_varies = x_varies || x[i] != x[index[0]];
+    y_varies = y_varies || y[i] != y[index[0]];
+    sx += x[i];
+    sy += y[i];
+  }
+  if (!x_varies || !y_varies) return std::nullopt;
+  const double mx = sx / static_cast<double>(n);
+  const double my = sy / static_cast<double>(n);
+  double sxy = 0, sxx = 0, syy = 0;
+  for (int i : index) {
+    const double dx = x[i] - mx, dy = y[i] - my;
+    sxy += dx * dy;
+    sxx += dx * dx;
+    syy += dy * dy;
+  }
+  if (sxx == 0 || syy == 0) return std::nullopt;
+  return std::clamp(sxy / std::sqrt(sxx * syy), -1.0, 1.0);
+}
+
 // x0 + frac (x1 - x0), exactly x0 when frac is 0 (type 7's interpolation).
 double interpolate(double x0, double x1, double frac) {
   return frac == 0 ? x0 : x0 + frac * (x1 - x0);
 }
 
 }  // namespace
+
+std::optional<double> pearson_correlation(const std::vector<double>& x,
+                                          const std::vector<double>& y) {
+  if (x.size() != y.size())
+    throw std::invalid_argument("pearson_correlation: sizes differ");
+  std::vector<int> all(x.size());
+  std::iota(all.begin(), all.end(), 0);
+  return pearson(x.data(), y.data(), all);
+}
+
+CorrelationVerdict correlation_verdict(const ModelUncertainty& model) {
+  if (!model.correlation_interval) return CorrelationVerdict::kUndefined;
+  const Interval& i = *model.correlation_interval;
+  if (i.hi < 0) return CorrelationVerdict::kTradeOff;
+  if (i.lo > 0) return CorrelationVerdict::kPositive;
+  return CorrelationVerdict::kInconclusive;
+}
+
+const char* correlation_verdict_text(CorrelationVerdict verdict) {
+  switch (verdict) {
+    case CorrelationVerdict::kTradeOff:
+      return "trade-off (negative correlation)";
+    case CorrelationVerdict::kInconclusive:
+      return "no significant correlation";
+    case CorrelationVerdict::kPositive:
+      return "positive correlation";
+    case CorrelationVerdict::kUndefined:
+      break;
+  }
+  return "undefined";
+}
 
 // It runs for every configuration and metric, so it is worth the care: each
 // order statistic is found by nth_element on the part of the vector still
@@ -254,6 +315,12 @@ ModelUncertainty analyze_uncertainty(const ModelSamples& samples,
     out.methods[m].score = hs.value;
     out.methods[m].score_configuration = hs.configuration;
   }
+  // The configurations the efficiency-safety correlation runs over.
+  std::vector<int> complete;
+  for (int c = 0; c < C; ++c)
+    if (samples.complete[c]) complete.push_back(c);
+  out.efficiency_safety_correlation =
+      pearson(means.efficiency.data(), means.safety.data(), complete);
 
   // The resamples as multiplicities, drawn once for the whole model (S
   // scenario indices per resample, in resample order) and kept both
@@ -274,8 +341,12 @@ ModelUncertainty analyze_uncertainty(const ModelSamples& samples,
 
   // Every method's hybrid score in every resample, [r * M + m]. Only these
   // are kept: a C x R table of means would be megabytes written once and
-  // read once.
+  // read once. Alongside them, the efficiency-safety correlation of every
+  // resample in which it is defined, from the same means.
   std::vector<double> boot_score(static_cast<size_t>(R) * M);
+  std::vector<double> boot_correlation;
+  boot_correlation.reserve(complete.size() >= 3 ? R : 0);
+  int negative_correlation = 0;
   for (int r = 0; r < R; ++r) {
     weighted_means(weights.data() + static_cast<size_t>(r) * S, S, data, means);
     for (int m = 0; m < M; ++m) {
@@ -284,6 +355,18 @@ ModelUncertainty analyze_uncertainty(const ModelSamples& samples,
       const HybridScore hs = hybrid_score(points[m], HybridRule::kBis);
       boot_score[static_cast<size_t>(r) * M + m] = hs.value.value_or(kNull);
     }
+    if (const auto rho =
+            pearson(means.efficiency.data(), means.safety.data(), complete)) {
+      boot_correlation.push_back(*rho);
+      negative_correlation += *rho < 0;
+    }
+  }
+  out.correlation_resamples = static_cast<int>(boot_correlation.size());
+  if (!boot_correlation.empty()) {
+    out.p_negative_correlation = static_cast<double>(negative_correlation) /
+                                 static_cast<double>(boot_correlation.size());
+    out.correlation_interval =
+        percentile_interval(boot_correlation, options.level);
   }
 
   // Configuration intervals: each configuration's R resampled means again,

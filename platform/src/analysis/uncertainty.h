@@ -133,7 +133,56 @@ struct ModelUncertainty {
   std::vector<std::vector<double>> p_improvement;
   /// Fraction of resamples in which every method's hybrid score is null.
   double p_no_method = 0;
+
+  /// Whether efficiency and safety trade off across the model's
+  /// configurations. The paper finds that with a passive human the more
+  /// efficient configurations are the less safe, and that with an
+  /// interactive human (who reacts to the robot; efficiency counts robot and
+  /// human goals) efficiency "is no longer negatively correlated" with
+  /// safety; these fields test that with the bootstrap's uncertainty.
+  ///
+  /// The Pearson correlation, over the complete configurations (only those
+  /// have means over every scenario), between mean efficiency and mean
+  /// safety score. The safety score is <= 0 and nearer 0 is safer, so a
+  /// NEGATIVE r is the trade-off (more efficient = less safe), r near 0 means
+  /// efficiency costs no safety, and a POSITIVE r means efficiency and safety
+  /// rise together. Empty with fewer than 3 complete configurations or when
+  /// all their mean efficiencies (or all their mean safeties) are equal.
+  std::optional<double> efficiency_safety_correlation;
+  /// Percentile interval of the same correlation over the bootstrap
+  /// resamples (the resamples of everything else, no extra draws), over
+  /// those in which it is defined; empty when it is defined in none. Its
+  /// position relative to 0 is the verdict (correlation_verdict).
+  std::optional<Interval> correlation_interval;
+  /// Resamples in which the correlation is defined (the interval's and
+  /// p_negative_correlation's denominator).
+  int correlation_resamples = 0;
+  /// Fraction of those resamples with a correlation < 0 (0 when there are
+  /// none): the bootstrap's probability that the trade-off holds.
+  double p_negative_correlation = 0;
 };
+
+/// What the correlation interval says about the efficiency-safety
+/// trade-off.
+enum class CorrelationVerdict {
+  kUndefined,     // no interval (too few or constant configurations)
+  kTradeOff,      // interval entirely below 0
+  kInconclusive,  // interval contains 0
+  kPositive,      // interval entirely above 0
+};
+
+/// The verdict of a model's correlation_interval.
+CorrelationVerdict correlation_verdict(const ModelUncertainty& model);
+
+/// The verdict in words: "trade-off (negative correlation)", "no
+/// significant correlation", "positive correlation", or "undefined".
+const char* correlation_verdict_text(CorrelationVerdict verdict);
+
+/// The Pearson correlation of x and y (of equal size): empty when there are
+/// fewer than 3 pairs or all x (or all y) are equal. Two passes (means, then
+/// centred sums), clamped to [-1, 1].
+std::optional<double> pearson_correlation(const std::vector<double>& x,
+                                          const std::vector<double>& y);
 
 /// The percentile used throughout: linear interpolation between order
 /// statistics (Hyndman and Fan type 7, R's and NumPy's default). For sorted
@@ -151,7 +200,9 @@ Interval percentile_interval(std::vector<double>& values, double level);
 /// with replacement (S multiplicities per resample, drawn once and shared by
 /// every configuration); a configuration's resampled mean is
 /// sum_s w_s x_cs / S. Hybrid scores follow hybrid_score() with
-/// HybridRule::kBis, ties included. The splits put a random floor(S/2) of
+/// HybridRule::kBis, ties included; the efficiency-safety correlation's
+/// interval comes from the same resampled means (no draws of its own, so it
+/// leaves every other number as it was). The splits put a random floor(S/2) of
 /// the scenarios in one half and the rest in the other. Throws
 /// std::invalid_argument when the samples are inconsistent (vector sizes,
 /// method indices, rows of different lengths, no scenarios) or the options
