@@ -42,6 +42,12 @@ DEFINE_string(contender_results, "",
               "Result files (comma-separated) of further configurations of a "
               "track's experiment; each joins the track whose scenarios, "
               "replications and options it shares");
+DEFINE_string(tracks, "table1,paper",
+              "Bundled tracks when no --experiment is given: comma-separated "
+              "names of scenarios/NAME.experiment (table1, paper, crowd, "
+              "interactive, paper_bis), or 'all' for table1, paper, crowd "
+              "and interactive. Each track's result is cached in --results "
+              "like the headline ones");
 DEFINE_int32(resamples, 2000, "Bootstrap resamples of the scenarios");
 DEFINE_int32(splits, 200,
              "Random half/half splits for the held-out (selection-corrected) "
@@ -256,10 +262,36 @@ int run_leaderboard(const std::vector<std::string>& args) {
     return kExitUsage;
   }
   std::vector<std::string> experiments = split_commas(FLAGS_experiment);
-  const bool headline = experiments.empty();
-  if (headline)
-    experiments = {bundled_scenarios_dir() + "/table1.experiment",
-                   bundled_scenarios_dir() + "/paper.experiment"};
+  // The headline leaderboard (leaderboard.md) is the one that starts with
+  // the reproduction and the platform track; any other choice of tracks
+  // writes files of its own names.
+  bool headline = false;
+  if (experiments.empty()) {
+    const std::vector<std::string> names =
+        FLAGS_tracks == "all" ? std::vector<std::string>{"table1", "paper",
+                                                         "crowd", "interactive"}
+                              : split_commas(FLAGS_tracks);
+    if (names.empty()) {
+      std::fprintf(stderr,
+                   "bis leaderboard: --tracks: expected 'all' or track names "
+                   "(table1, paper, crowd, interactive, paper_bis)\n");
+      return kExitUsage;
+    }
+    for (const auto& n : names) {
+      const std::string file =
+          bundled_scenarios_dir() + "/" + n + ".experiment";
+      if (!fs::is_regular_file(file)) {
+        std::fprintf(stderr,
+                     "bis leaderboard: --tracks: no bundled track '%s' (%s "
+                     "does not exist); expected table1, paper, crowd, "
+                     "interactive or paper_bis\n",
+                     n.c_str(), file.c_str());
+        return kExitUsage;
+      }
+      experiments.push_back(file);
+    }
+    headline = names.size() >= 2 && names[0] == "table1" && names[1] == "paper";
+  }
   try {
     if (FLAGS_resamples < 1)
       throw std::invalid_argument("--resamples: expected at least 1");

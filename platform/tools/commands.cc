@@ -32,7 +32,8 @@ const std::vector<Command>& commands() {
        "tools/cmd_merge.cc", "out,force", &run_merge},
       {"leaderboard",
        "the paper's hybrid-score table, track by track, with uncertainty",
-       "bis leaderboard [--experiment=FILE,...] [--results=DIR|FILE] "
+       "bis leaderboard [--tracks=all|NAME,...] [--experiment=FILE,...] "
+       "[--results=DIR|FILE] "
        "[--contender=FILE.experiment] [--contender_results=FILE,...] "
        "[--markdown=FILE] [--report=FILE|none] [--resamples=N] [--splits=N] "
        "[--jobs=N] [--force]",
