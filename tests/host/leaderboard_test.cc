@@ -211,6 +211,25 @@ TEST(Leaderboard, OutputsFollowACustomResultsFile) {
             "experiments (a result file takes one --experiment)\n");
 }
 
+// --tracks names bundled tracks; a name that is not one is refused with the
+// list of those that are, before anything runs.
+TEST(Leaderboard, TracksNameBundledExperiments) {
+  const std::string dir = scratch_dir("leaderboard_tracks");
+  const auto r = run_bis("leaderboard --tracks=table1,crowds --results=" + dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output,
+            "bis leaderboard: --tracks: no bundled track 'crowds' (" +
+                std::string(BIS_SOURCE_DIR) +
+                "/scenarios/crowds.experiment does not exist); expected "
+                "table1, paper, crowd, interactive or paper_bis\n");
+  EXPECT_FALSE(fs::exists(dir + "/table1.binpb"));
+  const auto empty = run_bis("leaderboard --tracks=, --results=" + dir);
+  EXPECT_EQ(empty.exit_code, 2);
+  for (const char* name : {"crowd", "interactive"})
+    EXPECT_TRUE(fs::is_regular_file(std::string(BIS_SOURCE_DIR) +
+                                    "/scenarios/" + name + ".experiment"));
+}
+
 // A contender identical to sss under another label sees the same noise
 // (common random numbers), so every episode equals sss's: the same score,
 // the same P(best), and a probability of improvement of exactly one half.

@@ -13,6 +13,7 @@
 #include <optional>
 #include <regex>
 #include <sstream>
+#include <tuple>
 
 #include "analysis/method_analysis.h"
 #include "analysis/paper_table.h"
@@ -533,6 +534,46 @@ TEST(Replay, ObstaclesOnlyEpisodeRenders) {
     EXPECT_EQ(human_paths, humans);
     EXPECT_EQ(obstacle_points, humans ? 1 : 2);
   }
+}
+
+// The report states per model whether efficiency and safety trade off and,
+// for the interactive human, whether the paper's observation holds.
+TEST(Report, StatesTheEfficiencySafetyCorrelation) {
+  ReportData data;
+  data.robot = "scara";
+  data.scenario = "synthetic";
+  for (const auto& [robot, r, lo, hi] :
+       {std::tuple{"scara", 0.75, 0.48, 0.84},
+        std::tuple{"ball3d", -0.83, -0.85, -0.79},
+        std::tuple{"arm4dof", -0.2, -0.6, 0.3}}) {
+    ModelUncertainty m;
+    m.robot = robot;
+    m.efficiency_safety_correlation = r;
+    m.correlation_interval = Interval{lo, hi};
+    m.correlation_resamples = 100;
+    m.p_negative_correlation = r < 0 ? 0.9 : 0.0;
+    data.uncertainty.push_back(m);
+  }
+  data.uncertainty.push_back(ModelUncertainty{.robot = "unicycle"});
+  bis::v1::ResultFile result;
+  std::string html = report_html(result, data);
+  EXPECT_NE(html.find("<b>ball3d</b>: r = -0.83 [-0.85, -0.79], P(r &lt; 0) "
+                      "= 0.90: trade-off (negative correlation)</li>"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("<b>unicycle</b>: undefined"), std::string::npos);
+  EXPECT_EQ(html.find("interactive observation"), std::string::npos);
+  result.mutable_options()->set_human_mode(bis::v1::Options::INTERACTIVE);
+  html = report_html(result, data);
+  EXPECT_NE(html.find("positive correlation; the paper's interactive "
+                      "observation holds"),
+            std::string::npos);
+  EXPECT_NE(html.find("no significant correlation; the paper's interactive "
+                      "observation holds"),
+            std::string::npos);
+  EXPECT_NE(html.find("trade-off (negative correlation); the paper's "
+                      "interactive observation does not hold here"),
+            std::string::npos);
 }
 
 // A trace that does not match its episode is refused, not read past.

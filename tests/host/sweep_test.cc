@@ -56,11 +56,14 @@ TEST(Sweep, SmokeExperimentMatchesTheGoldenResult) {
 }
 
 // The other world-loop modes, pinned the same way: the interactive human,
-// and the original's data flow (true state, recorded velocity,
-// finite-difference acceleration, look-ahead) with replications.
+// the original's data flow (true state, recorded velocity,
+// finite-difference acceleration, look-ahead) with replications, and worlds
+// of several humans (replayed and interactive) and obstacles (static and
+// scripted).
 TEST(Sweep, OtherModesMatchTheirGoldenResults) {
   const std::string dir = scratch_dir("sweep_golden_modes");
-  for (const std::string name : {"modes_interactive", "modes_bis"}) {
+  for (const std::string name :
+       {"modes_interactive", "modes_bis", "modes_crowd"}) {
     const std::string out = dir + "/" + name + ".binpb";
     const auto r = run_bis("sweep --experiment=" + std::string(BIS_SOURCE_DIR) +
                            "/tests/fixtures/experiments/" + name +

@@ -46,6 +46,46 @@ std::pair<double, double> union_range(std::pair<double, double> a,
 // A statistic as the tables print it: two decimals, always.
 std::string stat(double v) { return svg::fixed(v, 2); }
 
+// Whether efficiency and safety trade off, model by model, with the
+// bootstrap interval of the correlation; with the interactive human, the
+// paper's observation (efficiency "no longer negatively correlated" with
+// safety) is checked against it.
+std::string correlation_html(const bis::v1::ResultFile& result,
+                             const ReportData& data) {
+  const bool interactive =
+      result.options().human_mode() == bis::v1::Options::INTERACTIVE;
+  std::string out =
+      "<h2>Efficiency and safety</h2><p class=\"meta\">Pearson r between "
+      "the configurations' mean efficiency and mean safety score (nearer 0 "
+      "is safer), with its bootstrap interval over the same resamples as "
+      "the figures: a negative r means the more efficient configurations "
+      "are the less safe. The paper finds that trade-off with the passive "
+      "human and, with the interactive human (efficiency counting the "
+      "goals of both), not any more.</p><ul class=\"notes\" "
+      "id=\"correlation\">";
+  for (const ModelUncertainty& m : data.uncertainty) {
+    const CorrelationVerdict v = correlation_verdict(m);
+    out += "<li data-robot=\"" + escape(m.robot) + "\"><b>" + escape(m.robot) +
+           "</b>: ";
+    if (v == CorrelationVerdict::kUndefined) {
+      out += "undefined (fewer than 3 complete configurations)</li>";
+      continue;
+    }
+    out += "r = " + stat(*m.efficiency_safety_correlation) + " [" +
+           stat(m.correlation_interval->lo) + ", " +
+           stat(m.correlation_interval->hi) +
+           "], P(r &lt; 0) = " + stat(m.p_negative_correlation) + ": " +
+           correlation_verdict_text(v);
+    if (interactive)
+      out += v == CorrelationVerdict::kTradeOff
+                 ? "; the paper's interactive observation does not hold here"
+                 : "; the paper's interactive observation holds (no "
+                   "negative correlation)";
+    out += "</li>";
+  }
+  return out + "</ul>\n";
+}
+
 std::string interval_text(const Interval& iv) {
   return "[" + stat(iv.lo) + ", " + stat(iv.hi) + "]";
 }
@@ -592,6 +632,7 @@ std::string report_html(const bis::v1::ResultFile& result,
         result, data.robots[i],
         i < data.uncertainty.size() ? data.uncertainty[i] : ModelUncertainty{});
   out += "</div>\n";
+  out += correlation_html(result, data);
 
   out +=
       "<h2>Hybrid scores</h2><p class=\"meta\">Largest mean efficiency "
