@@ -202,7 +202,10 @@ typedef struct bis_control_input {
   const double* g;  /* g(x), n_x x n_u column-major */
   const double* u_min;
   const double* u_max;
-  uint32_t pair_count; /* >= 1 */
+  /* One pair per human or obstacle of the world (the closest points over
+   * all robot bodies), nearest first: pairs[0] is the nearest. A controller
+   * that reads only pairs[0] sees only the nearest entity. */
+  uint32_t pair_count; /* >= 1, at most 32 */
   const bis_obstacle_pair* pairs;
 } bis_control_input;
 
@@ -220,6 +223,8 @@ typedef struct bis_control_output {
   double phi;
   double lf_phi;
   double slack;
+  /* Index into pairs of the pair the diagnostics above describe (< pair_count;
+   * another value fails the episode); the host maps it to its entity. */
   uint32_t critical_pair;
   int32_t intervened; /* 1 when u differs from u0 by the method's rule */
   uint32_t active_constraints;
