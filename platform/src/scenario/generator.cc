@@ -12,6 +12,7 @@
 #include "loader/instances.h"
 #include "loader/params.h"
 #include "sim/agent.h"
+#include "sim/control_call.h"
 #include "sim/random_stream.h"
 
 namespace bis::host {
@@ -226,42 +227,6 @@ ParamSet safety_params(const Plugin& plugin) {
   return resolve_params(plugin, given, "the generated humans' safety");
 }
 
-// Everything one controller call needs, kept alive for the call (as the
-// episode's interactive human builds it).
-struct SafetyCall {
-  VecN u0, f, u, lg;
-  MatN g;
-  bis_control_input input{};
-  bis_control_output output{};
-};
-
-void prepare_call(SimAgent& agent, const VecN& x, double dt,
-                  const bis_obstacle_pair* pairs, uint32_t count,
-                  SafetyCall* call) {
-  agent.dynamics(x, &call->f, &call->g);
-  const int nu = agent.control_dim();
-  call->u.resize(nu);
-  call->lg.resize(nu);
-  bis_control_input& in = call->input;
-  in.struct_size = sizeof(bis_control_input);
-  in.state_dim = static_cast<uint32_t>(agent.state_dim());
-  in.control_dim = static_cast<uint32_t>(nu);
-  in.dt = dt;
-  in.x = x.data();
-  in.u0 = call->u0.data();
-  in.f = call->f.data();
-  in.g = call->g.data();
-  in.u_min = agent.u_min().data();
-  in.u_max = agent.u_max().data();
-  in.pair_count = count;
-  in.pairs = pairs;
-  bis_control_output& out = call->output;
-  out = bis_control_output{};
-  out.struct_size = sizeof(bis_control_output);
-  out.u = call->u.data();
-  out.lg_phi = call->lg.data();
-}
-
 // One generated human: its ball agent and policy, its slots for the
 // obstacles and its buffers for the safety call.
 struct Walker {
@@ -274,7 +239,7 @@ struct Walker {
   std::vector<PairRecord> records;
   std::vector<int> order;
   std::vector<bis_obstacle_pair> pairs;
-  SafetyCall call;
+  ControlCall call;
   VecN u;
 };
 

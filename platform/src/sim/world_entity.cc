@@ -27,23 +27,37 @@ std::string agent_id(const bis::v1::Agent& a, int index) {
   return a.id().empty() ? "agents[" + std::to_string(index) + "]" : a.id();
 }
 
-// A passive human: its recorded motion and the estimate the robot keeps of
-// it (a Kalman filter on (p, v) with the double-integrator model,
-// predicting with the acceleration the human commanded, as each BIS agent
-// does).
-class ReplayedHuman : public WorldEntity {
- public:
-  ReplayedHuman(const bis::v1::Agent& agent, int index, const EntitySetup& s,
-                RandomStream* rng)
-      : WorldEntity(agent_id(agent, index), EntityResult::REPLAYED_HUMAN,
-                    sphere_proto(agent.radius()), s.planar),
-        agent_(agent),
+// What every human shares: a sphere of its agent's radius, the world's
+// constants and the stream its draws come from.
+class Human : public WorldEntity {
+ protected:
+  Human(const bis::v1::Agent& agent, int index, EntityResult::Kind kind,
+        const EntitySetup& s, RandomStream* rng)
+      : WorldEntity(agent_id(agent, index), kind, sphere_proto(agent.radius()),
+                    s.planar),
         opt_(s.request->options),
         planar_(s.planar),
         dt_(s.dt),
         sigma_m_(s.sigma_m),
         sigma_u_(s.sigma_u),
-        rng_(rng) {
+        rng_(rng) {}
+
+  const EpisodeOptions& opt_;
+  bool planar_;
+  double dt_, sigma_m_, sigma_u_;
+  RandomStream* rng_;
+};
+
+// A passive human: its recorded motion and the estimate the robot keeps of
+// it (a Kalman filter on (p, v) with the double-integrator model,
+// predicting with the acceleration the human commanded, as each BIS agent
+// does).
+class ReplayedHuman : public Human {
+ public:
+  ReplayedHuman(const bis::v1::Agent& agent, int index, const EntitySetup& s,
+                RandomStream* rng)
+      : Human(agent, index, EntityResult::REPLAYED_HUMAN, s, rng),
+        agent_(agent) {
     if (agent.recorded_size() <
         static_cast<int>(s.request->scenario->frame_count()))
       throw std::invalid_argument(
@@ -142,10 +156,6 @@ class ReplayedHuman : public WorldEntity {
   }
 
   const bis::v1::Agent& agent_;
-  const EpisodeOptions& opt_;
-  bool planar_;
-  double dt_, sigma_m_, sigma_u_;
-  RandomStream* rng_;
   MatN a_, b_;
   KalmanFilter filter_;
   bool ready_ = false;
@@ -157,18 +167,11 @@ class ReplayedHuman : public WorldEntity {
 
 // An interactive human: a ball agent with its policy and its own safety
 // controller, avoiding the robot, the other humans and the obstacles.
-class InteractiveHuman : public WorldEntity {
+class InteractiveHuman : public Human {
  public:
   InteractiveHuman(const bis::v1::Agent& agent, int index, const EntitySetup& s,
                    RandomStream* rng)
-      : WorldEntity(agent_id(agent, index), EntityResult::INTERACTIVE_HUMAN,
-                    sphere_proto(agent.radius()), s.planar),
-        opt_(s.request->options),
-        planar_(s.planar),
-        dt_(s.dt),
-        sigma_m_(s.sigma_m),
-        sigma_u_(s.sigma_u),
-        rng_(rng) {
+      : Human(agent, index, EntityResult::INTERACTIVE_HUMAN, s, rng) {
     const HumanAgent& plugins = s.request->human;
     const Plugin* model =
         planar_ ? plugins.planar_model : plugins.spatial_model;
@@ -291,10 +294,6 @@ class InteractiveHuman : public WorldEntity {
   }
 
  private:
-  const EpisodeOptions& opt_;
-  bool planar_;
-  double dt_, sigma_m_, sigma_u_;
-  RandomStream* rng_;
   std::unique_ptr<SimAgent> human_;
   std::unique_ptr<Controller> safety_;
   std::unique_ptr<AgentPolicy> policy_;
