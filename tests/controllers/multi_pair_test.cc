@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <limits>
+#include <vector>
 
 #include "bis/energy.hpp"
 #include "controllers/bfm/bfm.hpp"
@@ -187,6 +189,105 @@ TEST(controllers_multi_pair, PfmAndSmaSumCorrections) {
     EXPECT_EQ(pfm.intervened, corrected > 0 ? 1 : 0);
   }
   EXPECT_GT(summed, 20);
+}
+
+// A ball (x = (p, v), u = acceleration) with three people approaching from
+// three non-orthogonal directions: SSA's three constraints are all active,
+// and its control is the exact projection, certified by the KKT conditions
+// recomputed here (lambda from the three active rows, all positive; the
+// rows hold with equality). Two people closing in from opposite sides make
+// the constraints contradict each other: the solver reports INFEASIBLE and
+// the declared fallback is applied.
+// s: a 6-state, 3-control storage with no pairs yet.
+void add_three_people(ControlInputStorage& s,
+                      const std::vector<Vec3>& directions, double speed) {
+  s.g.bottomRows(3).setIdentity();
+  const Eigen::MatrixXd jacobian = Eigen::MatrixXd::Identity(6, 6);
+  for (const Vec3& d : directions) {
+    const Vec3 n = d.normalized();
+    s.add_pair(Vec3::Zero(), Vec3::Zero(), 1.5 * n, -speed * n, Vec3::Zero(),
+               jacobian);
+  }
+  s.input();
+}
+
+TEST(controllers_multi_pair, ThreeActiveHalfSpacesAreSolvedToKkt) {
+  ControlInputStorage s(6, 3);
+  add_three_people(s, {Vec3(1, 0, 0), Vec3(0.5, 0.8, 0), Vec3(0.2, 0.3, 0.9)},
+                   0.5);
+  s.u0 = Vec3(4, 4, 4);
+  const double eta = 1;
+  const ControlResult r =
+      run_controller(controller_table<controllers::Ssa>(),
+                     {{"d_min", 2.0}, {"k", 1.0}, {"eta", eta}}, s);
+  ASSERT_EQ(r.status, BIS_STATUS_OK) << r.message;
+  EXPECT_EQ(r.solver_status, BIS_SOLVER_OPTIMAL);
+  EXPECT_EQ(r.active_constraints, 3u);
+  Eigen::Matrix3d a;
+  Eigen::Vector3d b;
+  for (int i = 0; i < 3; ++i) {
+    const EnergyTerms e = safety_index(s.pairs[i], 2.0, 1.0, s.f, s.g);
+    ASSERT_GE(e.value, 0) << "pair " << i << " must be enforced";
+    a.row(i) = e.lg.transpose();
+    b[i] = -eta - e.lf;
+  }
+  // u0 violates all three; the projection with all three active is
+  // u = u0 - A^T lambda with A A^T lambda = A u0 - b.
+  EXPECT_TRUE(((a * s.u0 - b).array() > 0).all());
+  const Eigen::Vector3d lambda = (a * a.transpose()).ldlt().solve(a * s.u0 - b);
+  EXPECT_TRUE((lambda.array() > 0).all()) << lambda.transpose();
+  const Eigen::Vector3d expected = s.u0 - a.transpose() * lambda;
+  EXPECT_LE((r.u - expected).norm(), 1e-12 * (1 + expected.norm()));
+  // KKT at the controller's own u: primal feasibility with equality
+  // (complementarity: every multiplier is positive), stationarity.
+  const Eigen::Vector3d slack = b - a * r.u;
+  EXPECT_LE(slack.cwiseAbs().maxCoeff(), 1e-12 * (1 + b.cwiseAbs().maxCoeff()));
+  const Eigen::Vector3d mult =
+      a.transpose().colPivHouseholderQr().solve(Eigen::Vector3d(s.u0 - r.u));
+  EXPECT_LE((a.transpose() * mult - (s.u0 - r.u)).norm(), 1e-12 * 10);
+  EXPECT_TRUE((mult.array() > 0).all());
+}
+
+TEST(controllers_multi_pair,
+     ContradictoryHalfSpacesReportInfeasibleAndFallBack) {
+  // Two people rushing in from +x and -x, one from +y: keeping away from
+  // both x-neighbours needs u_x below one bound and above a larger one.
+  ControlInputStorage s(6, 3);
+  add_three_people(s, {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0)}, 3.0);
+  s.u0 = Vec3(1, 1, 0);
+  const double eta = 1;
+  Eigen::Vector3d rows[3];
+  double rhs[3];
+  for (int i = 0; i < 3; ++i) {
+    const EnergyTerms e = safety_index(s.pairs[i], 2.0, 1.0, s.f, s.g);
+    rows[i] = e.lg;
+    rhs[i] = -eta - e.lf;
+  }
+  // rows 0 and 1 are opposite: a u <= b0 and -a u <= b1 with b0 + b1 < 0.
+  ASSERT_LE((rows[0] + rows[1]).norm(), 1e-12);
+  ASSERT_LT(rhs[0] + rhs[1], 0);
+  for (const int fallback : {0, 1}) {
+    const ControlResult r = run_controller(controller_table<controllers::Ssa>(),
+                                           {{"d_min", 2.0},
+                                            {"k", 1.0},
+                                            {"eta", eta},
+                                            {"fallback", double(fallback)}},
+                                           s);
+    ASSERT_EQ(r.status, BIS_STATUS_OK) << r.message;
+    EXPECT_EQ(r.solver_status, BIS_SOLVER_INFEASIBLE);
+    if (fallback == 1) {  // reference: u0
+      EXPECT_EQ(r.u, s.u0);
+      continue;
+    }
+    // clipped_projection: with no box to relax, the projection onto the
+    // critical pair's half-space alone (the largest phi).
+    const int c = static_cast<int>(r.critical_pair);
+    ASSERT_LT(c, 3);
+    const Eigen::Vector3d& n = rows[c];
+    const double excess = std::max(0.0, n.dot(s.u0) - rhs[c]);
+    const Eigen::Vector3d expected = s.u0 - excess / n.squaredNorm() * n;
+    EXPECT_LE((r.u - expected).norm(), 1e-12 * (1 + expected.norm()));
+  }
 }
 
 }  // namespace

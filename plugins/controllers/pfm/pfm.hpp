@@ -8,7 +8,11 @@
 // -(J g)^T J f; the two agree when (J g)^T J f = 0, as for the double
 // integrators (balls, joint-space arms). This form is the one Theorem 1's
 // alpha = mu - I_B c1 describes exactly on every model.
-// Several pairs: the corrections are summed.
+// Several pairs (one per human or obstacle): the corrections are summed.
+// That is how potential fields generalise (Khatib 1986): the artificial
+// potential of several obstacles is the sum of each one's, so its force,
+// and the correction it maps to, is the sum of the per-obstacle ones; no
+// pair's term depends on another's.
 #ifndef BIS_CONTROLLERS_PFM_PFM_HPP_
 #define BIS_CONTROLLERS_PFM_PFM_HPP_
 

@@ -2,7 +2,11 @@
 // phi = d_min^2 - d^2 - k d_dot of a pair is >= 0,
 //   u = u0 - c2 L_g phi^T,
 // c2 large enough that phi_dot = L_f phi - c2 |L_g phi|^2 + L_g phi u0 < 0.
-// Several pairs: the corrections are summed.
+// Several pairs (one per human or obstacle): the corrections are summed,
+// one switching term per violated surface phi_i >= 0, the usual reading of
+// a sliding mode with several surfaces. Unlike the QP of SSA, BFM and SSS
+// it does not make every phi_i_dot negative at once when their L_g phi_i
+// point against each other; the benchmark measures what that costs.
 #ifndef BIS_CONTROLLERS_SMA_SMA_HPP_
 #define BIS_CONTROLLERS_SMA_SMA_HPP_
 
