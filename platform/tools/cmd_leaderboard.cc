@@ -4,6 +4,7 @@
 #include <gflags/gflags.h>
 #include <google/protobuf/text_format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -262,9 +263,16 @@ int run_leaderboard(const std::vector<std::string>& args) {
     return kExitUsage;
   }
   std::vector<std::string> experiments = split_commas(FLAGS_experiment);
-  // The headline leaderboard (leaderboard.md) is the one that starts with
-  // the reproduction and the platform track; any other choice of tracks
-  // writes files of its own names.
+  if (!experiments.empty() &&
+      !gflags::GetCommandLineFlagInfoOrDie("tracks").is_default) {
+    std::fprintf(stderr,
+                 "bis leaderboard: --tracks and --experiment: expected one "
+                 "of them (--tracks names bundled experiments)\n");
+    return kExitUsage;
+  }
+  // The headline leaderboard (leaderboard.md) is the reproduction and the
+  // platform track alone; any other choice of tracks writes files of its own
+  // names, so the headline files are never overwritten by it.
   bool headline = false;
   if (experiments.empty()) {
     const std::vector<std::string> names =
@@ -277,7 +285,13 @@ int run_leaderboard(const std::vector<std::string>& args) {
                    "(table1, paper, crowd, interactive, paper_bis)\n");
       return kExitUsage;
     }
-    for (const auto& n : names) {
+    for (size_t i = 0; i < names.size(); ++i) {
+      const std::string& n = names[i];
+      if (std::find(names.begin(), names.begin() + i, n) != names.begin() + i) {
+        std::fprintf(stderr, "bis leaderboard: --tracks: '%s' is named twice\n",
+                     n.c_str());
+        return kExitUsage;
+      }
       const std::string file =
           bundled_scenarios_dir() + "/" + n + ".experiment";
       if (!fs::is_regular_file(file)) {
@@ -290,7 +304,7 @@ int run_leaderboard(const std::vector<std::string>& args) {
       }
       experiments.push_back(file);
     }
-    headline = names.size() >= 2 && names[0] == "table1" && names[1] == "paper";
+    headline = names == std::vector<std::string>{"table1", "paper"};
   }
   try {
     if (FLAGS_resamples < 1)

@@ -99,7 +99,7 @@ int run_replay(const std::vector<std::string>& args) {
     const bis::v1::Episode* episode = &stored;
     try {
       const host::LoadedScenario scenario =
-          host::find_scenario(where, stored.scenario());
+          host::find_scenario(where, stored.scenario(), result.options());
       dt = scenario.scenario.frame_period();
       if (!stored.has_trace()) {
         traced = host::resimulate(result, c, scenario, registry);

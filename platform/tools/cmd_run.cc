@@ -96,8 +96,8 @@ int run_run(const std::vector<std::string>& raw_args) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
             .count();
     host::fill_provenance(result.mutable_provenance(),
-                          host::plugins_used(registry, result), jobs,
-                          command_line(), wall);
+                          host::plugins_used(registry, result, plan.human),
+                          jobs, command_line(), wall);
     host::write_proto(FLAGS_out, result, FLAGS_force);
     print_summary(result, stdout);
     std::printf("%zu episodes in %.2f s; result written to %s\n",

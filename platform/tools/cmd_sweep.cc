@@ -122,8 +122,8 @@ bis::v1::ResultFile run_loaded(Loaded& in, const std::string& plugins, int jobs,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
           .count();
   host::fill_provenance(result.mutable_provenance(),
-                        host::plugins_used(in.registry, result), all_jobs,
-                        command_line(), wall);
+                        host::plugins_used(in.registry, result, in.plan.human),
+                        all_jobs, command_line(), wall);
   result.mutable_provenance()->set_input_fingerprint(in.fingerprint);
   return result;
 }

@@ -208,12 +208,14 @@ TEST_F(Crowds, AHitLandsInTheHitHumansRecord) {
   EXPECT_EQ(e.metrics().nearest_distance(),
             std::min(e.entities(0).nearest_distance(),
                      e.entities(1).nearest_distance()));
-  // The hit frame is a frame where the walker's true distance was < 1 m.
+  // The hit frame is the trace row of the contact: the walker's true
+  // distance is < 1 m there and was not in the frame before.
   const auto& t = e.trace();
   ASSERT_EQ(t.entity_count(), 2u);
   const uint32_t hit = e.entities(1).hit_frames(0);
-  // Frame f is scored on the pair of frame f - 1.
-  EXPECT_LT(t.entity_distance(2 * (hit - 1) + 1), 1.0);
+  ASSERT_GT(hit, 0u);
+  EXPECT_LT(t.entity_distance(2 * hit + 1), 1.0);
+  EXPECT_GE(t.entity_distance(2 * (hit - 1) + 1), 1.0);
   for (uint32_t f = 0; f < t.frame_count(); ++f) {
     const uint32_t nearest = t.nearest_entity(f);
     EXPECT_EQ(t.distance(f), t.entity_distance(2 * f + nearest));

@@ -225,6 +225,18 @@ TEST(Leaderboard, TracksNameBundledExperiments) {
   EXPECT_FALSE(fs::exists(dir + "/table1.binpb"));
   const auto empty = run_bis("leaderboard --tracks=, --results=" + dir);
   EXPECT_EQ(empty.exit_code, 2);
+  const auto twice =
+      run_bis("leaderboard --tracks=crowd,crowd --results=" + dir);
+  EXPECT_EQ(twice.exit_code, 2);
+  EXPECT_EQ(twice.output,
+            "bis leaderboard: --tracks: 'crowd' is named twice\n");
+  const auto both = run_bis(
+      "leaderboard --tracks=crowd --experiment=" + std::string(BIS_SOURCE_DIR) +
+      "/scenarios/smoke.experiment --results=" + dir);
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_EQ(both.output,
+            "bis leaderboard: --tracks and --experiment: expected one of them "
+            "(--tracks names bundled experiments)\n");
   for (const char* name : {"crowd", "interactive"})
     EXPECT_TRUE(fs::is_regular_file(std::string(BIS_SOURCE_DIR) +
                                     "/scenarios/" + name + ".experiment"));

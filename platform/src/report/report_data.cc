@@ -65,7 +65,8 @@ void trace_episodes(const bis::v1::ResultFile& result,
                 data->scenario) == result.scenarios().end())
     throw AnalysisError("--episode: scenario '" + data->scenario +
                         "' is not in the result");
-  const LoadedScenario scenario = find_scenario(sel.scenarios, data->scenario);
+  const LoadedScenario scenario =
+      find_scenario(sel.scenarios, data->scenario, result.options());
   *dt = scenario.scenario.frame_period();
   data->frame_period = *dt;
   for (const auto& label : methods) {
@@ -157,8 +158,13 @@ std::filesystem::path default_scenarios_dir(
 }
 
 LoadedScenario find_scenario(const std::filesystem::path& where,
-                             const std::string& name) {
-  for (auto& s : load_scenarios(where, ScenarioRules{}))
+                             const std::string& name,
+                             const bis::v1::Options& options) {
+  const ScenarioRules rules{
+      .default_interactive =
+          options.human_mode() == bis::v1::Options::INTERACTIVE,
+      .lookahead = options.frame_timing() == bis::v1::Options::BIS_LOOKAHEAD};
+  for (auto& s : load_scenarios(where, rules))
     if (s.scenario.name() == name) return std::move(s);
   throw FileError(where.string() + ": no scenario named '" + name +
                   "' (pass --scenarios=DIR)");

@@ -32,10 +32,12 @@ ConfigSpec config_spec(const bis::v1::Configuration& configuration,
 std::filesystem::path default_scenarios_dir(
     const bis::v1::ResultFile& result, const std::filesystem::path& bundled);
 
-/// The scenario called `name` from a file or folder; throws FileError
-/// naming the folder when there is none.
+/// The scenario called `name` from a file or folder, validated under the
+/// rules of `options` (the result's: an interactive result's humans need
+/// no recording); throws FileError naming the folder when there is none.
 LoadedScenario find_scenario(const std::filesystem::path& where,
-                             const std::string& name);
+                             const std::string& name,
+                             const bis::v1::Options& options);
 
 /// Runs configuration `configuration` of `result` on `scenario` again with
 /// the result's options and tracing on. Seeds derive from the scenario and

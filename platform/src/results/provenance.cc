@@ -39,29 +39,22 @@ void fill_provenance(bis::v1::Provenance* out,
 }
 
 std::vector<const Plugin*> plugins_used(const PluginRegistry& registry,
-                                        const bis::v1::ResultFile& result) {
+                                        const bis::v1::ResultFile& result,
+                                        const HumanAgent& human) {
   std::vector<const Plugin*> out;
-  auto add = [&](const std::string& name) {
-    const Plugin* p = registry.find(name);
+  auto add = [&](const Plugin* p) {
     if (p != nullptr && std::find(out.begin(), out.end(), p) == out.end())
       out.push_back(p);
   };
   for (const auto& c : result.configurations()) {
-    add(c.robot());
-    add(c.controller());
+    add(registry.find(c.robot()));
+    add(registry.find(c.controller()));
   }
-  // Interactive humans are made of these plugins, whether the experiment's
-  // human_mode or a scenario's own human asked for them.
-  bool interactive =
-      result.options().human_mode() == bis::v1::Options::INTERACTIVE;
-  for (const auto& e : result.episodes()) {
-    for (const auto& en : e.entities())
-      interactive |= en.kind() == bis::v1::EntityResult::INTERACTIVE_HUMAN;
-    if (interactive) break;
-  }
-  if (interactive) {
-    for (const char* n : {"ball2d", "ball3d", "heuristic_human", "ssa"}) add(n);
-  }
+  // The plan loads the human's plugins exactly when an interactive human
+  // can run (the options' human_mode or a scenario's own human).
+  for (const Plugin* p : {human.planar_model, human.spatial_model, human.policy,
+                          human.controller})
+    add(p);
   return out;
 }
 

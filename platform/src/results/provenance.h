@@ -7,6 +7,7 @@
 
 #include "bis/result.pb.h"
 #include "loader/plugin_registry.h"
+#include "sim/episode.h"
 
 namespace bis::host {
 
@@ -20,9 +21,12 @@ void fill_provenance(bis::v1::Provenance* out,
                      const std::vector<const Plugin*>& plugins, int jobs,
                      const std::string& command, double wall_seconds);
 
-/// The distinct plugins a result used, in first-use order.
+/// The distinct plugins a result used, in first-use order: its
+/// configurations' robots and controllers, then the plugins interactive
+/// humans were made of (`human`, the plan's; empty when none ran).
 std::vector<const Plugin*> plugins_used(const PluginRegistry& registry,
-                                        const bis::v1::ResultFile& result);
+                                        const bis::v1::ResultFile& result,
+                                        const HumanAgent& human);
 
 /// The provenance and timing blocks removed: what `bis diff` compares and
 /// what determinism guarantees are about.

@@ -9,6 +9,7 @@
 
 #include "bis/unified.hpp"
 #include "metrics/episode_metrics.h"
+#include "scenario/scenario_set.h"
 #include "sim/agent.h"
 #include "sim/control_call.h"
 #include "sim/world_entity.h"
@@ -92,8 +93,8 @@ constexpr const char* kLookaheadInteractive =
     "options.frame_timing: BIS_LOOKAHEAD needs the passive human (a recording "
     "to look one frame ahead in); human_mode INTERACTIVE has none";
 
-// Checks the options before any plugin instance is made (the entities check
-// their own agents).
+// Checks the robot agent and the options before any plugin instance is made
+// (the entities check their own agents and obstacles when they are made).
 const EpisodeRequest& validated(const EpisodeRequest& req) {
   require_robot(*req.scenario);
   if (req.options.interactive && req.options.bis_lookahead)
@@ -131,6 +132,11 @@ EpisodeStepper::State::State(const EpisodeRequest& r, Episode* e)
   if (n == 0)
     throw std::invalid_argument(
         "scenario needs at least one HUMAN agent or one obstacle");
+  if (n > kMaxEntities)
+    throw std::invalid_argument("scenario has " + std::to_string(n) +
+                                " humans and obstacles; at most " +
+                                std::to_string(kMaxEntities) +
+                                " (the QP's constraint capacity)");
   for (int k = 0; k < n; ++k) {
     const WorldEntity& en = *entities[k];
     const bool human = en.kind() == bis::v1::EntityResult::REPLAYED_HUMAN ||
@@ -169,10 +175,12 @@ void EpisodeStepper::State::step() {
     if (entities[k]->begin_frame(t)) metrics.human_goal_reached();
   }
 
-  // 2. The robot: score last frame's pairs, advance its goal, estimate.
+  // 2. The robot: score last frame's pairs (under that frame's number, so
+  // that a hit's frame is the trace row of the contact; the 5-frame rule
+  // sees only differences of frames), advance its goal, estimate.
   if (have_scored_pairs) {
     for (int k = 0; k < n; ++k)
-      metrics.score_pair(t, k, scored_d[k], scored_rate[k]);
+      metrics.score_pair(t - 1, k, scored_d[k], scored_rate[k]);
     metrics.end_frame();
   }
   robot.end_effector(robot.state(), &ee_p, &ee_v);
@@ -355,6 +363,7 @@ Episode run_episode(const EpisodeRequest& request) {
     // partial metrics and traces.
     episode.clear_metrics();
     episode.clear_trace();
+    episode.clear_entities();
     episode.set_status(Episode::FAILED);
     episode.set_reason(e.what());
   }

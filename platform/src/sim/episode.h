@@ -1,4 +1,5 @@
-// One episode: a robot with a controller sharing a scenario with a human.
+// One episode: a robot with a controller in a scenario's world of humans
+// and obstacles.
 #ifndef BIS_HOST_SIM_EPISODE_H_
 #define BIS_HOST_SIM_EPISODE_H_
 
@@ -40,7 +41,8 @@ struct EpisodeOptions {
   bool bis_lookahead = false;
   /// BIS's safety score (approaching frames only) or the paper's formula.
   bool paper_safety = false;
-  /// The human replays its recording (passive) or acts (interactive).
+  /// Options.human_mode: whether a HUMAN whose own behaviour is unspecified
+  /// acts (interactive) or replays its recording (passive).
   bool interactive = false;
   /// Record per-frame traces.
   bool trace = false;
@@ -66,7 +68,7 @@ struct EpisodeRequest {
   ParamSet robot_params;
   const Plugin* controller = nullptr;
   ParamSet controller_params;
-  HumanAgent human;  // used in interactive mode only
+  HumanAgent human;  // needed when any human is interactive
   EpisodeOptions options;
   uint64_t seed = 0;
 };
@@ -89,8 +91,9 @@ class EpisodeStepper {
   int frame() const;
   int frame_count() const;
   bool done() const { return frame() >= frame_count(); }
-  /// Runs one frame: both agents' estimation, closest points, reference and
-  /// safe control, metrics, and the step of the dynamics.
+  /// Runs one frame: the entities' states and views, the robot's
+  /// estimation, the closest points, reference and safe control, metrics,
+  /// and the step of the dynamics.
   void step();
   /// Writes metrics and timing and marks the episode OK.
   void finish();

@@ -310,14 +310,15 @@ class InteractiveHuman : public Human {
   Vec3 last_command_ = Vec3::Zero();
 };
 
-// A static obstacle, or one following a scripted path. The map is known:
-// the robot is told the truth, in every estimation and timing mode.
+// A static obstacle (or a path of one waypoint), or one following a
+// scripted path. The map is known: the robot is told the truth, in every
+// estimation and timing mode.
 class ScriptedObstacle : public WorldEntity {
  public:
   ScriptedObstacle(const bis::v1::Obstacle& o, int index, const EntitySetup& s)
       : WorldEntity(o.id().empty() ? "obstacles[" + std::to_string(index) + "]"
                                    : o.id(),
-                    o.path().waypoints_size() > 0
+                    o.path().waypoints_size() > 1
                         ? EntityResult::SCRIPTED_OBSTACLE
                         : EntityResult::STATIC_OBSTACLE,
                     o.shape(), s.planar),
@@ -327,6 +328,25 @@ class ScriptedObstacle : public WorldEntity {
       throw std::invalid_argument(id() + ": an obstacle needs a shape");
     for (const auto& w : o.path().waypoints())
       waypoints_.push_back({w.time(), to_vec(w.position(), s.planar)});
+    // Loading a scenario checks all of this with the field's name; a world
+    // built in code (tests, benchmarks) gets the same guarantees here.
+    for (size_t i = 0; i < waypoints_.size(); ++i) {
+      const double t = waypoints_[i].time;
+      const bool ok = std::isfinite(t) &&
+                      (i == 0 ? t == 0 : t > waypoints_[i - 1].time) &&
+                      waypoints_[i].position.allFinite();
+      if (!ok)
+        throw std::invalid_argument(
+            id() +
+            ": path: expected finite waypoints whose times start at 0 "
+            "and increase");
+    }
+    if (cyclic_ && (waypoints_.size() < 2 ||
+                    waypoints_.back().position != waypoints_.front().position))
+      throw std::invalid_argument(
+          id() +
+          ": path: a cyclic path needs at least 2 waypoints and its "
+          "last one at the first one's position");
     if (waypoints_.empty())
       waypoints_.push_back({0, to_vec(o.position(), s.planar)});
   }

@@ -102,8 +102,8 @@ struct EntitySetup {
   RandomStream* episode_rng = nullptr;
 };
 
-/// The seed of entity k's own stream (k >= 1), tagged so that it never
-/// equals a replication's seed mix64(seed ^ mix64(r)).
+/// The seed of entity k's own stream (k >= 1), tagged so that it is not
+/// the formula of a replication's seed, mix64(seed ^ mix64(r)).
 uint64_t entity_seed(uint64_t episode_seed, int k);
 
 /// Whether a HUMAN agent is interactive: its behaviour, or the experiment's
