@@ -214,7 +214,7 @@ TEST(Leaderboard, OutputsFollowACustomResultsFile) {
 // --tracks names bundled tracks; a name that is not one is refused with the
 // list of those that are, before anything runs.
 TEST(Leaderboard, TracksNameBundledExperiments) {
-  const std::string dir = scratch_dir("leaderboard_tracks");
+  const std::string dir = scratch_dir("leaderboard_track_names");
   const auto r = run_bis("leaderboard --tracks=table1,crowds --results=" + dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.output,
