@@ -2,7 +2,8 @@
 # on random data and on every robot model, and the controller plugins through
 # their ABI tables. Suite names start with "controllers_" so that
 # `ctest -R controllers` selects them.
-bis_add_gtest(controllers_qp_test SOURCES qp_test.cc LABELS controllers)
+bis_add_gtest(controllers_qp_test SOURCES qp_test.cc qp_weighted_test.cc
+              LABELS controllers)
 bis_add_gtest(controllers_energy_test SOURCES energy_test.cc
               LABELS controllers)
 bis_add_gtest(controllers_theorem1_test SOURCES theorem1_test.cc

@@ -9,8 +9,13 @@
 //   in finitely many steps, with or without box bounds; it reports
 //   infeasibility (with a Farkas-type argument: a violated constraint that no
 //   nonnegative combination of the active ones can repair).
+// - solve_weighted_projection_qp: the same problem in the metric of a
+//   symmetric positive definite Q, minimize (u - u0)^T Q (u - u0): the same
+//   dual method started from J = L^{-T} (Q = L L^T) instead of the identity,
+//   which is Goldfarb and Idnani's general form; the box stays a box.
 // - kkt_residuals: the four KKT residuals of a solution and its multipliers,
-//   so that tests and users can certify any result independently.
+//   so that tests and users can certify any result independently (with Q
+//   for the weighted problem).
 //
 // Why hand-written: Debian 12 packages no C/C++ QP solver of this kind
 // (`apt-cache search quadprog` finds only the R package, qpOASES is absent),
@@ -24,6 +29,7 @@
 #ifndef BIS_QP_HPP_
 #define BIS_QP_HPP_
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -36,6 +42,9 @@ namespace bis {
 /// Most general half-spaces a_i . u <= b_i one problem may hold.
 inline constexpr int kMaxQpConstraints = 32;
 
+/// An n x n matrix with n <= kMaxDim (fixed capacity): the metric Q.
+using QpSquare =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDim, kMaxDim>;
 /// A vector with one entry per general half-space (fixed capacity).
 using QpVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxQpConstraints, 1>;
 /// The m x n matrix whose row i is a_i (fixed capacity).
@@ -118,16 +127,18 @@ void rotate_columns(M& m, int i, int j, double c, double s, int rows) {
 
 }  // namespace detail
 
-/// Solves min |u - u0|^2 s.t. a.row(i) . u <= b_i and, when u_min and u_max
-/// have size n (size 0: no bounds; infinite entries: no bound on that side),
-/// u_min <= u <= u_max. Exact up to rounding; reports kInfeasible when the
-/// constraints admit no point.
-inline QpSolution solve_projection_qp(
-    const Eigen::Ref<const Eigen::VectorXd>& u0,
-    const Eigen::Ref<const Eigen::MatrixXd>& a,
-    const Eigen::Ref<const Eigen::VectorXd>& b,
-    const Eigen::Ref<const Eigen::VectorXd>& u_min,
-    const Eigen::Ref<const Eigen::VectorXd>& u_max) {
+namespace detail {
+
+// The dual active-set method for min (u - u0)^T Q (u - u0) subject to the
+// half-spaces and the box. `l_inv_t` is L^{-T} for Q = L L^T, or null for
+// Q = I (then J starts as the identity and every operation is the one of
+// the Euclidean solver, so its results stay bit for bit what they were).
+inline QpSolution solve_gi(const Eigen::Ref<const Eigen::VectorXd>& u0,
+                           const QpSquare* l_inv_t,
+                           const Eigen::Ref<const Eigen::MatrixXd>& a,
+                           const Eigen::Ref<const Eigen::VectorXd>& b,
+                           const Eigen::Ref<const Eigen::VectorXd>& u_min,
+                           const Eigen::Ref<const Eigen::VectorXd>& u_max) {
   QpSolution s;
   const int n = static_cast<int>(u0.size());
   const int m = static_cast<int>(a.rows());
@@ -179,6 +190,13 @@ inline QpSolution solve_projection_qp(
   constexpr double kEps = 1e-12;
   Eigen::Matrix<double, kMaxDim, kMaxDim> jmat =
       Eigen::Matrix<double, kMaxDim, kMaxDim>::Identity();
+  // |J| scales the step z = J_2 J_2^T n: the test for a normal dependent on
+  // the active ones must scale with it (1 for Q = I, as before).
+  double j_scale = 1.0;
+  if (l_inv_t != nullptr) {
+    jmat.topLeftCorner(n, n) = *l_inv_t;
+    j_scale = l_inv_t->colwise().norm().maxCoeff();
+  }
   Eigen::Matrix<double, kMaxDim, kMaxDim> r =
       Eigen::Matrix<double, kMaxDim, kMaxDim>::Zero();
   int active[kMaxDim];
@@ -272,7 +290,8 @@ inline QpSolution solve_projection_qp(
           k_drop = j;
         }
       }
-      const bool dependent = z.head(n).norm() <= 1e-10 * np.head(n).norm();
+      const bool dependent =
+          z.head(n).norm() <= 1e-10 * j_scale * j_scale * np.head(n).norm();
       const double t2 =
           dependent ? kInf : -slack(viol) / z.head(n).dot(np.head(n));
       const double t = std::min(t1, t2);
@@ -328,6 +347,66 @@ inline QpSolution solve_projection_qp(
   return s;
 }
 
+}  // namespace detail
+
+/// Solves min |u - u0|^2 s.t. a.row(i) . u <= b_i and, when u_min and u_max
+/// have size n (size 0: no bounds; infinite entries: no bound on that side),
+/// u_min <= u <= u_max. Exact up to rounding; reports kInfeasible when the
+/// constraints admit no point.
+inline QpSolution solve_projection_qp(
+    const Eigen::Ref<const Eigen::VectorXd>& u0,
+    const Eigen::Ref<const Eigen::MatrixXd>& a,
+    const Eigen::Ref<const Eigen::VectorXd>& b,
+    const Eigen::Ref<const Eigen::VectorXd>& u_min,
+    const Eigen::Ref<const Eigen::VectorXd>& u_max) {
+  return detail::solve_gi(u0, nullptr, a, b, u_min, u_max);
+}
+
+/// Solves min (u - u0)^T q (u - u0) under the constraints of
+/// solve_projection_qp, for q symmetric positive definite (n x n). The
+/// multipliers satisfy q (u - u0) + sum_i multipliers_i a_i
+/// - lower_multipliers + upper_multipliers = 0. kInvalid when q has another
+/// size or its Cholesky factorisation fails (not positive definite).
+inline QpSolution solve_weighted_projection_qp(
+    const Eigen::Ref<const Eigen::VectorXd>& u0,
+    const Eigen::Ref<const Eigen::MatrixXd>& q,
+    const Eigen::Ref<const Eigen::MatrixXd>& a,
+    const Eigen::Ref<const Eigen::VectorXd>& b,
+    const Eigen::Ref<const Eigen::VectorXd>& u_min,
+    const Eigen::Ref<const Eigen::VectorXd>& u_max) {
+  const int n = static_cast<int>(u0.size());
+  if (n < 1 || n > kMaxDim || q.rows() != n || q.cols() != n) {
+    QpSolution s;
+    if (n <= kMaxDim) s.u = u0;
+    s.status = QpStatus::kInvalid;
+    return s;
+  }
+  const QpSquare qn = q;
+  const Eigen::LLT<QpSquare> llt(qn);
+  QpSquare l_inv_t = QpSquare::Identity(n, n);
+  const auto l = llt.matrixL();
+  if (llt.info() != Eigen::Success ||
+      !(llt.matrixLLT().diagonal().array() > 0.0).all()) {
+    QpSolution s;
+    s.u = u0;
+    s.status = QpStatus::kInvalid;
+    return s;
+  }
+  // L^T J = I gives J = L^{-T}.
+  l.transpose().solveInPlace(l_inv_t);
+  return detail::solve_gi(u0, &l_inv_t, a, b, u_min, u_max);
+}
+
+/// solve_weighted_projection_qp without box bounds.
+inline QpSolution solve_weighted_projection_qp(
+    const Eigen::Ref<const Eigen::VectorXd>& u0,
+    const Eigen::Ref<const Eigen::MatrixXd>& q,
+    const Eigen::Ref<const Eigen::MatrixXd>& a,
+    const Eigen::Ref<const Eigen::VectorXd>& b) {
+  const VecN none(0);
+  return solve_weighted_projection_qp(u0, q, a, b, none, none);
+}
+
 /// solve_projection_qp without box bounds.
 inline QpSolution solve_projection_qp(
     const Eigen::Ref<const Eigen::VectorXd>& u0,
@@ -349,17 +428,18 @@ struct KktResiduals {
   }
 };
 
-/// Residuals of a solution of solve_projection_qp (same arguments). Infinite
-/// bounds must carry zero multipliers (else dual residual +inf).
-inline KktResiduals kkt_residuals(
-    const Eigen::Ref<const Eigen::VectorXd>& u0,
+namespace detail {
+
+// The residuals for a given gradient of the objective at s.u (u - u0 for
+// the Euclidean problem, Q (u - u0) for the weighted one).
+inline KktResiduals kkt_residuals_at(
+    VecN grad, const Eigen::Ref<const Eigen::VectorXd>& u0,
     const Eigen::Ref<const Eigen::MatrixXd>& a,
     const Eigen::Ref<const Eigen::VectorXd>& b,
     const Eigen::Ref<const Eigen::VectorXd>& u_min,
     const Eigen::Ref<const Eigen::VectorXd>& u_max, const QpSolution& s) {
   KktResiduals k;
   const int n = static_cast<int>(u0.size());
-  VecN grad = s.u - u0;
   for (int i = 0; i < a.rows(); ++i) {
     const double lambda = s.multipliers[i];
     const double gap = a.row(i).dot(s.u) - b[i];
@@ -391,6 +471,32 @@ inline KktResiduals kkt_residuals(
   }
   k.stationarity = grad.cwiseAbs().maxCoeff();
   return k;
+}
+
+}  // namespace detail
+
+/// Residuals of a solution of solve_projection_qp (same arguments). Infinite
+/// bounds must carry zero multipliers (else dual residual +inf).
+inline KktResiduals kkt_residuals(
+    const Eigen::Ref<const Eigen::VectorXd>& u0,
+    const Eigen::Ref<const Eigen::MatrixXd>& a,
+    const Eigen::Ref<const Eigen::VectorXd>& b,
+    const Eigen::Ref<const Eigen::VectorXd>& u_min,
+    const Eigen::Ref<const Eigen::VectorXd>& u_max, const QpSolution& s) {
+  return detail::kkt_residuals_at(s.u - u0, u0, a, b, u_min, u_max, s);
+}
+
+/// Residuals of a solution of solve_weighted_projection_qp with metric q:
+/// stationarity is that of q (u - u0) + A^T lambda + the box terms.
+inline KktResiduals weighted_kkt_residuals(
+    const Eigen::Ref<const Eigen::VectorXd>& u0,
+    const Eigen::Ref<const Eigen::MatrixXd>& q,
+    const Eigen::Ref<const Eigen::MatrixXd>& a,
+    const Eigen::Ref<const Eigen::VectorXd>& b,
+    const Eigen::Ref<const Eigen::VectorXd>& u_min,
+    const Eigen::Ref<const Eigen::VectorXd>& u_max, const QpSolution& s) {
+  const VecN grad = q * (s.u - u0);
+  return detail::kkt_residuals_at(grad, u0, a, b, u_min, u_max, s);
 }
 
 /// kkt_residuals without box bounds.
