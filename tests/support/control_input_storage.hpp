@@ -23,6 +23,8 @@ struct ControlInputStorage {
   Eigen::MatrixXd g;
   std::vector<Eigen::MatrixXd> jacobians;  // 6 x nx each
   std::vector<bis_obstacle_pair> pairs;
+  /// The model's control metric (n_u x n_u); empty: the model declares none.
+  Eigen::MatrixXd metric;
   bis_control_input raw{};
 
   ControlInputStorage(int state_dim, int control_dim)
@@ -73,6 +75,7 @@ struct ControlInputStorage {
     raw.u_max = u_max.data();
     raw.pair_count = static_cast<uint32_t>(pairs.size());
     raw.pairs = pairs.data();
+    raw.metric = metric.size() > 0 ? metric.data() : nullptr;
     return raw;
   }
 };

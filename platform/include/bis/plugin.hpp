@@ -25,6 +25,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -185,6 +186,16 @@ struct ControlInput {
   /// The 6 x n_x Jacobian of pair i.
   ConstMatMap jacobian(int i) const {
     return ConstMatMap(raw->pairs[i].jacobian, 6, raw->state_dim);
+  }
+  /// Whether the robot model declared a control metric (ABI 1.1; a 1.0
+  /// host's shorter input has none).
+  bool has_metric() const {
+    return raw->struct_size >= sizeof(bis_control_input) &&
+           raw->metric != nullptr;
+  }
+  /// The model's n_u x n_u control metric; only when has_metric().
+  ConstMatMap metric() const {
+    return ConstMatMap(raw->metric, raw->control_dim, raw->control_dim);
   }
 };
 
@@ -352,6 +363,14 @@ struct RobotAdapter {
       Eigen::Map<Vec3>{velocity} = vel;
     });
   }
+  static bis_status control_metric(void* p, const double* x, double* q,
+                                   bis_message* m) noexcept {
+    return guarded(m, [&] {
+      Eigen::Matrix<double, Ty::NU, Ty::NU> metric;
+      self(p).control_metric(state(x), metric);
+      Eigen::Map<Eigen::Matrix<double, Ty::NU, Ty::NU>>{q} = metric;
+    });
+  }
   static bis_status reference_control(void* p, const double* x,
                                       const double* goal_position,
                                       const double* goal_velocity, double* u0,
@@ -372,9 +391,10 @@ struct ControllerAdapter {
     return guarded(m, [&] {
       if (in == nullptr || out == nullptr || in->pair_count == 0)
         throw Error(BIS_STATUS_INVALID_ARGUMENT, "no input or no pairs");
-      // A host of an older minor version may pass shorter structs; this
-      // wrapper reads the 1.0 fields only.
-      if (in->struct_size < sizeof(bis_control_input) ||
+      // A host of an older minor version passes shorter structs: the 1.0
+      // fields are required, later ones are read only when present
+      // (ControlInput::has_metric).
+      if (in->struct_size < offsetof(bis_control_input, metric) ||
           out->struct_size < sizeof(bis_control_output))
         throw Error(BIS_STATUS_INVALID_ARGUMENT, "input or output too small");
       if (in->state_dim == 0 || in->control_dim == 0 ||
@@ -437,9 +457,23 @@ struct AgentAdapter {
 ///   void end_effector(const State&, Vec3& position, Vec3& velocity) const;
 ///   Control reference_control(const State&, const Vec3& goal_position,
 ///                             const Vec3& goal_velocity) const;
+/// and optionally (ABI 1.1) the control metric it declares, n_u x n_u
+/// symmetric positive semi-definite (see plugin_abi.h):
+///   void control_metric(const State&, Eigen::Matrix<double, NU, NU>&) const;
 template <class T>
 const bis_plugin_info* robot_plugin() {
   using A = detail::RobotAdapter<T>;
+  using Metric = Eigen::Matrix<double, T::kControlDim, T::kControlDim>;
+  using MetricFn = bis_status (*)(void*, const double*, double*, bis_message*);
+  constexpr MetricFn metric_fn = [] {
+    // Only a model that declares the metric instantiates the adapter's call.
+    if constexpr (requires(const T& t,
+                           const typename detail::RobotTypes<T>::State& x,
+                           Metric& q) { t.control_metric(x, q); })
+      return MetricFn{&A::control_metric};
+    else
+      return MetricFn{nullptr};
+  }();
   static const bis_robot_plugin table = {
       detail::info<T>(BIS_KIND_ROBOT, sizeof(bis_robot_plugin)),
       &A::describe,
@@ -452,7 +486,8 @@ const bis_plugin_info* robot_plugin() {
       &A::body_poses,
       &A::point_jacobian,
       &A::end_effector,
-      &A::reference_control};
+      &A::reference_control,
+      metric_fn};
   return &table.info;
 }
 

@@ -19,6 +19,8 @@
  *
  * Versioning: BIS_ABI_MAJOR changes when a field is removed, reordered or
  * changes meaning; BIS_ABI_MINOR changes when a field is appended.
+ * 1.1 appended bis_robot_plugin.control_metric and bis_control_input.metric;
+ * both are optional, so 1.0 plugins and hosts keep working with 1.1 ones.
  */
 #ifndef BIS_PLUGIN_ABI_H_
 #define BIS_PLUGIN_ABI_H_
@@ -31,7 +33,7 @@ extern "C" {
 #endif
 
 #define BIS_ABI_MAJOR 1u
-#define BIS_ABI_MINOR 0u
+#define BIS_ABI_MINOR 1u
 
 /* Name of the one symbol every plugin library exports. */
 #define BIS_ENTRY_SYMBOL "bis_plugin_library"
@@ -172,6 +174,15 @@ typedef struct bis_robot_plugin {
                                   const double* goal_position,
                                   const double* goal_velocity, double* u0,
                                   bis_message* message);
+  /* Since 1.1, optional (NULL, or beyond struct_size: the model declares
+   * none). The weight Q (n_u x n_u column-major, symmetric positive
+   * semi-definite) by which the model compares two controls at x: the
+   * distance of u from u0 is (u - u0)^T Q (u - u0). A redundant arm declares
+   * J_ee^T J_ee (the squared difference of the end-effector accelerations
+   * the two controls cause); models whose every control channel moves the
+   * end effector leave it NULL. */
+  bis_status (*control_metric)(void* self, const double* x, double* metric,
+                               bis_message* message);
 } bis_robot_plugin;
 
 /* ----------------------------------------------------------- controllers */
@@ -207,6 +218,10 @@ typedef struct bis_control_input {
    * that reads only pairs[0] sees only the nearest entity. */
   uint32_t pair_count; /* >= 1, at most 32 */
   const bis_obstacle_pair* pairs;
+  /* Since 1.1 (read it only when struct_size covers it): the robot model's
+   * control_metric at x (n_u x n_u column-major), or NULL when the model
+   * declares none. */
+  const double* metric;
 } bis_control_input;
 
 #define BIS_SOLVER_NOT_RUN 0

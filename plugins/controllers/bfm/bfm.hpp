@@ -41,6 +41,7 @@ class Bfm {
           "Decay rate: E_dot <= -gamma E (the paper's lambda = -gamma)."),
       kBoundedParam,
       kFallbackParam,
+      BIS_METRIC_PARAMS,
       bool_param("bis_double_reference", false,
                  "BIS v1.0 QP quirk: project 2 u0 (u = 2 u0 when slack); "
                  "infeasible gives u0 (overrides fallback)."),
@@ -56,6 +57,7 @@ class Bfm {
     s_.gamma = params.real("gamma");
     s_.gate = false;
     read_projection_params(params, s_);
+    read_metric_params(params, s_);
     if (params.flag("bis_double_reference")) {
       s_.reference_scale = 2.0;
       s_.fallback = Fallback::kReference;

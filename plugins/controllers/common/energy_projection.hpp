@@ -10,10 +10,16 @@
 // The point projected is u0 itself (the paper); `reference_scale` s != 1
 // projects s u0 instead, which reproduces BIS v1.0's barrier QP: it
 // minimises (1/2) u^T u - 2 u0^T u, i.e. |u - 2 u0|^2 (s = 2).
+// `metric` replaces |u - u0|^2 by (u - u0)^T Q (u - u0): a diagonal Q given
+// per control channel, or the weight the robot model declares, regularised
+// to Q = W + eps max(diag W) I (a redundant arm's J_ee^T J_ee is singular
+// along its null space). Q != I is what gives the unified framework a
+// nonzero beta; the identity keeps the Euclidean path untouched.
 #ifndef BIS_CONTROLLERS_COMMON_ENERGY_PROJECTION_HPP_
 #define BIS_CONTROLLERS_COMMON_ENERGY_PROJECTION_HPP_
 
 #include <algorithm>
+#include <string>
 
 #include "bis/energy.hpp"
 #include "bis/plugin.hpp"
@@ -42,6 +48,21 @@ enum class Fallback {
 /// The choices string of the `fallback` parameter, in enum order.
 inline constexpr const char* kFallbackChoices = "clipped_projection|reference";
 
+/// The metric of the projection: which Q the objective
+/// (u - u0)^T Q (u - u0) uses.
+enum class Metric {
+  kIdentity,  ///< Q = I (the paper's five methods)
+  kDiagonal,  ///< Q = diag(weights), one weight per control channel
+  kModel,     ///< Q = W + eps max(diag W) I, W the model's control metric;
+              ///< Q = I where the model declares none
+};
+
+/// The choices string of the `metric` parameter, in enum order.
+inline constexpr const char* kMetricChoices = "identity|diagonal|model";
+
+/// Most control channels a diagonal metric has weights for.
+inline constexpr int kMaxMetricWeights = 8;
+
 struct ProjectionSettings {
   EnergyKind energy = EnergyKind::kSafetyIndex;
   double d_min = 2.0;
@@ -60,12 +81,70 @@ struct ProjectionSettings {
   /// s != 1 even an inactive constraint gives u = s u0 != u0, reported as
   /// intervened, and the decomposition's beta is (s - 1) |u0^e|, not 0.
   double reference_scale = 1.0;
+  Metric metric = Metric::kIdentity;
+  double weights[kMaxMetricWeights] = {1, 1, 1, 1, 1, 1, 1, 1};  ///< diagonal
+  double metric_eps = 1e-3;  ///< model: relative regularisation
 };
 
 namespace detail {
 
 inline VecN clip(const VecN& u, const ControlInput& in) {
   return u.cwiseMax(in.u_min).cwiseMin(in.u_max);
+}
+
+// The metric of `settings` for this input in *q; false when it is the
+// identity (no metric, or the model declares none), so that the Euclidean
+// path runs unchanged.
+inline bool metric_of(const ProjectionSettings& settings,
+                      const ControlInput& in, QpSquare* q) {
+  const int nu = in.control_dim();
+  switch (settings.metric) {
+    case Metric::kIdentity:
+      return false;
+    case Metric::kDiagonal:
+      if (nu > kMaxMetricWeights)
+        throw Error(BIS_STATUS_INVALID_ARGUMENT,
+                    "metric diagonal: weights for at most " +
+                        std::to_string(kMaxMetricWeights) +
+                        " control channels, the model has " +
+                        std::to_string(nu));
+      *q = QpSquare::Zero(nu, nu);
+      for (int j = 0; j < nu; ++j) (*q)(j, j) = settings.weights[j];
+      return true;
+    case Metric::kModel: {
+      if (!in.has_metric()) return false;
+      *q = in.metric();
+      if (!q->allFinite())
+        throw Error(BIS_STATUS_NUMERICAL_FAILURE,
+                    "the model's control metric is not finite");
+      // Symmetrise (the model's matrix may differ from its transpose by
+      // rounding) and regularise relative to its scale, so eps is unitless.
+      *q = 0.5 * (*q + q->transpose());
+      const double scale = q->diagonal().cwiseAbs().maxCoeff();
+      q->diagonal().array() += settings.metric_eps * (scale > 0 ? scale : 1.0);
+      return true;
+    }
+  }
+  return false;
+}
+
+// The projection of `target` in metric q (null: Euclidean) onto the rows,
+// within the box when `bounded`.
+template <class Rows, class Rhs>
+QpSolution project(const VecN& target, const QpSquare* q, const Rows& rows,
+                   const Rhs& rhs, bool bounded, const ControlInput& in) {
+  const VecN none(0);
+  if (q != nullptr)
+    return bounded ? solve_weighted_projection_qp(target, *q, rows, rhs,
+                                                  in.u_min, in.u_max)
+                   : solve_weighted_projection_qp(target, *q, rows, rhs, none,
+                                                  none);
+  if (!bounded && rows.rows() == 1) {
+    const VecN normal = rows.row(0).transpose();  // contiguous: no copy in Ref
+    return project_halfspace(target, normal, rhs[0]);
+  }
+  return bounded ? solve_projection_qp(target, rows, rhs, in.u_min, in.u_max)
+                 : solve_projection_qp(target, rows, rhs);
 }
 
 }  // namespace detail
@@ -129,15 +208,11 @@ inline void compute_projection_control(const ProjectionSettings& settings,
 
   const auto rows = a.topRows(enforced);
   const auto rhs = b.head(enforced);
-  QpSolution sol;
-  if (!settings.bounded && enforced == 1) {
-    const VecN normal = rows.row(0).transpose();  // contiguous: no copy in Ref
-    sol = project_halfspace(target, normal, rhs[0]);
-  } else if (settings.bounded) {
-    sol = solve_projection_qp(target, rows, rhs, in.u_min, in.u_max);
-  } else {
-    sol = solve_projection_qp(target, rows, rhs);
-  }
+  QpSquare metric;
+  const QpSquare* q =
+      detail::metric_of(settings, in, &metric) ? &metric : nullptr;
+  const QpSolution sol =
+      detail::project(target, q, rows, rhs, settings.bounded, in);
   if (sol.status == QpStatus::kOptimal) {
     out.raw->solver_status = BIS_SOLVER_OPTIMAL;
     out.u = sol.u;
@@ -147,14 +222,19 @@ inline void compute_projection_control(const ProjectionSettings& settings,
       out.u = in.u0;
     } else {
       // Relax the box first, then keep only the critical pair.
-      QpSolution relaxed = solve_projection_qp(target, rows, rhs);
+      QpSolution relaxed =
+          q != nullptr ? solve_weighted_projection_qp(target, *q, rows, rhs)
+                       : solve_projection_qp(target, rows, rhs);
       if (relaxed.status != QpStatus::kOptimal && critical_row >= 0) {
-        const VecN normal = rows.row(critical_row).transpose();
-        relaxed = project_halfspace(target, normal, rhs[critical_row]);
+        relaxed = detail::project(target, q, rows.middleRows(critical_row, 1),
+                                  rhs.segment(critical_row, 1), false, in);
       }
       VecN u = relaxed.status == QpStatus::kOptimal ? relaxed.u : VecN(in.u0);
       out.u = settings.bounded ? detail::clip(u, in) : u;
     }
+  } else if (sol.status == QpStatus::kInvalid && q != nullptr) {
+    throw Error(BIS_STATUS_NUMERICAL_FAILURE,
+                "the control metric is not positive definite");
   } else {
     throw Error(BIS_STATUS_NUMERICAL_FAILURE, "projection QP did not converge");
   }

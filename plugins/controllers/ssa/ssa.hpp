@@ -26,6 +26,7 @@ class Ssa {
                  "Required decrease rate: phi_dot <= -eta while phi >= 0."),
       kBoundedParam,
       kFallbackParam,
+      BIS_METRIC_PARAMS,
       bool_param("bis_margin", false,
                  "BIS v1.0 margins: phi += (eta + 0.5) dt, bound -eta - 0.5."),
   };
@@ -42,6 +43,7 @@ class Ssa {
       s_.slack_offset = -0.5;
     }
     read_projection_params(params, s_);
+    read_metric_params(params, s_);
   }
 
   void compute_control(const ControlInput& in, ControlOutput& out) {

@@ -29,6 +29,7 @@ class Sss {
                    "Enforce only while phi >= 0 (paper) or always (BIS code)."),
       kBoundedParam,
       kFallbackParam,
+      BIS_METRIC_PARAMS,
       bool_param("bis_margin", false, "BIS v1.0 margin: phi += 0.5 dt."),
   };
 
@@ -41,6 +42,7 @@ class Sss {
     s_.gate = params.choice("gate") == 0;
     if (params.flag("bis_margin")) s_.margin_rate = 0.5;
     read_projection_params(params, s_);
+    read_metric_params(params, s_);
   }
 
   void compute_control(const ControlInput& in, ControlOutput& out) {

@@ -46,6 +46,7 @@ class Unified {
                  "Adds margin_rate * dt to E before gate and slack (1/s)."),
       kBoundedParam,
       kFallbackParam,
+      BIS_METRIC_PARAMS,
   };
 
   explicit Unified(const Params& params) {
@@ -60,6 +61,7 @@ class Unified {
     s_.gate = params.flag("gate");
     s_.margin_rate = params.real("margin_rate");
     read_projection_params(params, s_);
+    read_metric_params(params, s_);
   }
 
   void compute_control(const ControlInput& in, ControlOutput& out) {

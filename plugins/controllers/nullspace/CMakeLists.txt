@@ -1,0 +1,1 @@
+bis_bundled_plugin(bis_controller_nullspace SOURCES plugin.cc)
