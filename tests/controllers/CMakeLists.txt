@@ -19,3 +19,7 @@ bis_add_gtest(controllers_wrapper_test SOURCES wrapper_boundary_test.cc
 # bfm's reproduction of BIS v1.0's barrier QP (bis_double_reference).
 bis_add_gtest(controllers_bis_quirks_test SOURCES bis_double_reference_test.cc
               LABELS controllers)
+bis_add_gtest(controllers_unified_beta_test SOURCES unified_beta_test.cc LABELS controllers)
+# Weighted metrics and the nullspace controller.
+bis_add_gtest(controllers_weighted_test SOURCES weighted_methods_test.cc
+              LABELS controllers)

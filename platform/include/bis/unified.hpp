@@ -10,8 +10,29 @@
 //   beta  = |u^e - u0^e|, u^e = u - u^s, u0^e = u0 - u0^s.
 // The paper writes u^e = u0^e + beta u_i^e with an unspecified u_i^e
 // orthogonal to L_g phi; we take u_i^e as the unit vector along
-// u^e - u0^e, so beta is the size of the efficiency deviation. All five
-// methods have beta = 0.
+// u^e - u0^e, so beta is the size of the efficiency deviation. With the
+// Euclidean objective |u - u0|^2 all five methods have beta = 0.
+//
+// Weighted metrics. The optimisation-based methods (SSA, BFM, SSS, unified)
+// may instead minimise (u - u0)^T Q (u - u0), Q symmetric positive definite.
+// With the one constraint L_g phi u <= gamma n binding (mu > gamma), the KKT
+// conditions Q (u - u0) + lambda L_g phi^T = 0, L_g phi u = gamma n give
+//   u = u0 - lambda Q^-1 L_g phi^T,
+//   lambda = (mu - gamma) n / (L_g phi Q^-1 L_g phi^T) > 0.
+// Along L_g phi: alpha = L_g phi . u / n = gamma, so the alpha closed forms
+// are those of the Euclidean case. Orthogonal to L_g phi, with the projector
+// P = I - L_g phi^T L_g phi / n: u^e - u0^e = -lambda P Q^-1 L_g phi^T, so
+//   beta = (mu - gamma) n |P Q^-1 L_g phi^T| / (L_g phi Q^-1 L_g phi^T).
+// This is the efficiency compensation of the paper's discussion: the metric
+// couples the safety correction into the orthogonal directions through
+// Q^-1, moving u^e where Q makes that cheap. beta = 0 exactly when
+// Q^-1 L_g phi^T is parallel to L_g phi^T, i.e. when L_g phi is an
+// eigenvector of Q (Q = c I in particular; n_u = 1 always). The gates are
+// those of alpha: SSA and SSS (gate I_B) compensate only when I_A I_B = 1,
+// BFM whenever I_A = 1. PFM and SMA do not optimise: their BIS forms
+// u = u0 - I_B c L_g phi^T move u along L_g phi only, so beta = 0 for them
+// whatever the metric. The closed forms hold for one active constraint; an
+// active control bound or several pairs couple more directions in.
 //
 // Indicators:
 //   I_B = 1 iff phi >= 0 (the state is dangerous),
@@ -29,6 +50,7 @@
 #ifndef BIS_UNIFIED_HPP_
 #define BIS_UNIFIED_HPP_
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <limits>
 
@@ -95,6 +117,67 @@ inline double bfm_alpha(const Decomposition& dec) {
 
 /// SSS (xi = -gamma_sss phi, gated by I_B): the same form as SSA.
 inline double sss_alpha(const Decomposition& dec) { return ssa_alpha(dec); }
+
+/// An n_u x n_u matrix with fixed capacity (no heap allocation per frame).
+using MatN =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDim, kMaxDim>;
+
+/// beta of the weighted projection of u0 onto L_g phi u <= gamma n under the
+/// metric q (minimise (u - u0)^T q (u - u0)), in closed form:
+///   max(0, mu - gamma) n |P q^-1 L_g phi^T| / (L_g phi q^-1 L_g phi^T),
+/// 0 when mu <= gamma (u = u0). dec must come from decompose() with the
+/// same lg_phi; only its mu and gamma are read. q must be n_u x n_u
+/// (n_u = lg_phi.size() <= kMaxDim) and positive definite; only its lower
+/// triangle is read (Eigen's LLT convention), so q is taken as symmetric.
+/// Returns NaN when q has the wrong size or its Cholesky factorisation fails
+/// (q not positive definite, e.g. zero or only semi-definite: the minimiser
+/// is then not unique); q is checked whether or not the constraint binds.
+/// With |L_g phi| = 0 it returns 0 if the constraint holds (u = u0) and NaN
+/// if no u satisfies it (there is no projection).
+inline double weighted_projection_beta(
+    const Decomposition& dec, const Eigen::Ref<const Eigen::VectorXd>& lg_phi,
+    const Eigen::Ref<const Eigen::MatrixXd>& q) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const Eigen::Index nu = lg_phi.size();
+  if (nu == 0 || nu > kMaxDim || q.rows() != nu || q.cols() != nu) return kNaN;
+  const Eigen::LLT<MatN> llt(q);
+  if (llt.info() != Eigen::Success) return kNaN;
+  const double n = lg_phi.squaredNorm();
+  if (n == 0.0) return dec.indicator_a ? kNaN : 0.0;
+  if (!(dec.mu > dec.gamma)) return 0.0;
+  const VecN w = llt.solve(lg_phi);   // q^-1 L_g phi^T
+  const double lg_w = lg_phi.dot(w);  // > 0 for positive definite q
+  VecN orthogonal = w;                // P q^-1 L_g phi^T
+  orthogonal -= (lg_w / n) * lg_phi;
+  return (dec.mu - dec.gamma) * n * orthogonal.norm() / lg_w;
+}
+
+/// SSA under the metric q: beta = I_A I_B weighted_projection_beta (q is
+/// not read when I_A I_B = 0: u = u0 whatever the metric).
+inline double ssa_beta(const Decomposition& dec,
+                       const Eigen::Ref<const Eigen::VectorXd>& lg_phi,
+                       const Eigen::Ref<const Eigen::MatrixXd>& q) {
+  return dec.indicator_a && dec.indicator_b
+             ? weighted_projection_beta(dec, lg_phi, q)
+             : 0.0;
+}
+
+/// BFM under the metric q (no gate): beta = I_A weighted_projection_beta.
+inline double bfm_beta(const Decomposition& dec,
+                       const Eigen::Ref<const Eigen::VectorXd>& lg_phi,
+                       const Eigen::Ref<const Eigen::MatrixXd>& q) {
+  return dec.indicator_a ? weighted_projection_beta(dec, lg_phi, q) : 0.0;
+}
+
+/// SSS (gated by I_B) under the metric q: the same form as SSA. Without the
+/// gate (BIS's released code) it is bfm_beta.
+inline double sss_beta(const Decomposition& dec,
+                       const Eigen::Ref<const Eigen::VectorXd>& lg_phi,
+                       const Eigen::Ref<const Eigen::MatrixXd>& q) {
+  return ssa_beta(dec, lg_phi, q);
+}
+
+// PFM and SMA: beta = 0 for every metric (see the header comment).
 
 }  // namespace bis
 
