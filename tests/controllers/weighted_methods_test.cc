@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -323,6 +324,75 @@ TEST(controllers_weighted,
   // Redundancy is used: often the end effector deviates far less.
   EXPECT_GT(compared, 200);
   EXPECT_GT(better, compared / 4);
+}
+
+// Theorem 1 with a metric: on one pair every optimization-based method keeps
+// its closed-form alpha, and its beta is the closed form of unified.hpp
+// (nonzero wherever the constraint binds and L_g phi is not an eigenvector
+// of Q), for diagonal and model metrics alike.
+TEST(controllers_weighted, TheoremOneHoldsWithItsBetaInAnyMetric) {
+  Rng rng(46);
+  int nonzero_beta = 0, binding = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    const int nu = rng.integer(2, 6);
+    ControlInputStorage s(2 * nu, nu);
+    randomise_dynamics(rng, s);
+    add_random_pair(rng, s, 0.5, 3.5);
+    ParamList metric;
+    Eigen::MatrixXd q;
+    if (trial % 2 == 0) {
+      s.metric = random_spd(rng, nu, 2);
+      q = regularised(s.metric, 1e-3);
+      metric = {{"metric", 2}};
+    } else {
+      q = Eigen::MatrixXd::Zero(nu, nu);
+      metric = {{"metric", 1}};
+      for (int j = 0; j < nu; ++j) {
+        q(j, j) = std::pow(10.0, rng.uniform(-1, 1));
+        metric.push_back({controllers::kMetricWeightParams[j].name, q(j, j)});
+      }
+    }
+    const double d_min = rng.uniform(1, 3), k = rng.uniform(0.3, 2);
+    const double eta = rng.uniform(0.5, 10), gamma = rng.uniform(0.2, 5);
+    struct Method {
+      const bis_controller_plugin* plugin;
+      ParamList params;
+      bool gated;
+    };
+    const Method methods[] = {
+        {controller_table<controllers::Ssa>(),
+         {{"d_min", d_min}, {"k", k}, {"eta", eta}},
+         true},
+        {controller_table<controllers::Sss>(),
+         {{"d_min", d_min}, {"k", k}, {"gamma", gamma}},
+         true},
+        {controller_table<controllers::Bfm>(),
+         {{"d_min", d_min}, {"t", k}, {"gamma", gamma}},
+         false},
+        {controller_table<controllers::Unified>(),
+         {{"d_min", d_min}, {"k", k}, {"slack", 0}, {"eta", eta}},
+         true},
+    };
+    for (const Method& m : methods) {
+      ParamList params = m.params;
+      params.insert(params.end(), metric.begin(), metric.end());
+      const ControlResult r = run_controller(m.plugin, params, s);
+      ASSERT_EQ(r.status, BIS_STATUS_OK) << r.message;
+      const Decomposition d =
+          decompose(r.u, s.u0, r.lg_phi, r.phi, r.lf_phi, r.slack);
+      const double scale =
+          std::max({1.0, std::abs(d.mu), std::abs(d.gamma), s.u0.norm()});
+      const double alpha = m.gated ? ssa_alpha(d) : bfm_alpha(d);
+      const double beta =
+          m.gated ? ssa_beta(d, r.lg_phi, q) : bfm_beta(d, r.lg_phi, q);
+      EXPECT_NEAR(d.alpha, alpha, 1e-9 * scale) << trial;
+      EXPECT_NEAR(d.beta, beta, 1e-9 * scale) << trial;
+      binding += r.intervened;
+      nonzero_beta += d.beta > 1e-6;
+    }
+  }
+  EXPECT_GT(binding, 800);
+  EXPECT_GT(nonzero_beta, 700);
 }
 
 TEST(controllers_weighted, ADiagonalMetricBeyondItsWeightsIsAnError) {
