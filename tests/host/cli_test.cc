@@ -134,7 +134,9 @@ TEST(Cli, ThirdPartyPluginRunsAndBrokenOnesAreNamed) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(last_line(r.output),
             "bis plugins: " + fixture("wrong_abi") +
-                ": built for plugin ABI 2.3, this host speaks ABI 1.0");
+                ": built for plugin ABI 2.3, this host speaks ABI " +
+                std::to_string(BIS_ABI_MAJOR) + "." +
+                std::to_string(BIS_ABI_MINOR));
   r = run_bis("run --scenario=" + kSmoke + " --plugins=" + fixture("valid") +
               " --controller=fixture_valid --param gain=11 --out=" + dir +
               "/s.binpb");

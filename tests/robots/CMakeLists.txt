@@ -6,3 +6,5 @@ bis_add_gtest(robots_conformance_test SOURCES
   create_errors_test.cc)
 # scara's reproduction of BIS v1.0's SCARA velocity (bis_velocity_quirk).
 bis_add_gtest(robots_bis_quirks_test SOURCES scara_bis_velocity_test.cc)
+# The control metric of ABI 1.1 (arm4dof's J^T J; none for the others).
+bis_add_gtest(robots_control_metric_test SOURCES control_metric_test.cc)

@@ -1,6 +1,7 @@
 #include "loader/instances.h"
 
 #include <cmath>
+#include <cstddef>
 
 namespace bis::host {
 namespace {
@@ -69,6 +70,11 @@ RobotModel::RobotModel(const Plugin& plugin, const ParamSet& params)
       description_.body_count == 0)
     throw PluginCallError("robot '" + std::string(plugin.name()) +
                           "' describe returned an invalid description");
+  // Fields beyond struct_size are absent (a 1.0 table ends before it).
+  has_control_metric_ = plugin.info->struct_size >=
+                            offsetof(bis_robot_plugin, control_metric) +
+                                sizeof(bis_robot_plugin::control_metric) &&
+                        api_.control_metric != nullptr;
 }
 
 void RobotModel::initial_state(double* x) {
@@ -123,6 +129,15 @@ void RobotModel::reference_control(const double* x, const double* goal_position,
                                message()),
         "reference_control");
   require_finite(u0, control_dim(), plugin(), "reference_control", "u0");
+}
+
+void RobotModel::control_metric(const double* x, double* q) {
+  if (!has_control_metric_)
+    throw PluginCallError("robot '" + std::string(plugin().name()) +
+                          "' declares no control_metric");
+  check(api_.control_metric(handle_, x, q, message()), "control_metric");
+  require_finite(q, static_cast<size_t>(control_dim()) * control_dim(),
+                 plugin(), "control_metric", "metric");
 }
 
 Controller::Controller(const Plugin& plugin, const ParamSet& params)

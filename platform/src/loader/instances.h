@@ -65,10 +65,19 @@ class RobotModel : public Instance {
   void end_effector(const double* x, double* position, double* velocity);
   void reference_control(const double* x, const double* goal_position,
                          const double* goal_velocity, double* u0);
+  /// Whether the model declares a control metric (ABI 1.1): its table is
+  /// long enough to hold control_metric and the pointer is set. A 1.0
+  /// table declares none, whatever lies beyond its struct_size.
+  bool has_control_metric() const { return has_control_metric_; }
+  /// The model's control metric at x into q (n_u x n_u column-major); only
+  /// when has_control_metric(). Throws PluginCallError on a non-OK status
+  /// or a non-finite entry.
+  void control_metric(const double* x, double* q);
 
  private:
   const bis_robot_plugin& api_;
   bis_robot_description description_{};
+  bool has_control_metric_ = false;
 };
 
 /// A controller instance.

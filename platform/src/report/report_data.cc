@@ -265,7 +265,7 @@ PhaseField phase_field(const ConfigSpec& config, double dt, double d_max,
                          robot.u_min().cwiseAbs().maxCoeff());
   PairRecord pair;
   VecN f, u0 = VecN::Zero(nu), u(nu), lg(nu);
-  MatN g;
+  MatN g, metric;
   for (const double rate : field.d_dot) {
     for (const double d : field.d) {
       VecN x = VecN::Zero(nx);
@@ -286,6 +286,12 @@ PhaseField phase_field(const ConfigSpec& config, double dt, double d_max,
       in.u_max = robot.u_max().data();
       in.pair_count = 1;
       in.pairs = &pair.pair;
+      // As prepare_call does: the model's metric at x, or none.
+      in.metric = nullptr;
+      if (robot.has_control_metric()) {
+        robot.control_metric(x, &metric);
+        in.metric = metric.data();
+      }
       bis_control_output out{};
       out.struct_size = sizeof(bis_control_output);
       out.u = u.data();

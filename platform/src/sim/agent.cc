@@ -99,6 +99,11 @@ void SimAgent::dynamics(const VecN& x, VecN* f, MatN* g) {
   model_.dynamics(x.data(), f->data(), g->data());
 }
 
+void SimAgent::control_metric(const VecN& x, MatN* q) {
+  q->resize(nu_, nu_);
+  model_.control_metric(x.data(), q->data());
+}
+
 namespace {
 
 // RK4 with u held for the fixed sizes of the bundled models: the stages stay

@@ -84,6 +84,11 @@ class SimAgent {
                     const Vec3& acceleration, PairRecord* out);
   /// x_dot = f(x) + g(x) u at x, in f and g.
   void dynamics(const VecN& x, VecN* f, MatN* g);
+  /// Whether the model declares a control metric (ABI 1.1).
+  bool has_control_metric() const { return model_.has_control_metric(); }
+  /// The model's n_u x n_u control metric at x, in q (fixed capacity: no
+  /// allocation); only when has_control_metric().
+  void control_metric(const VecN& x, MatN* q);
   /// Clips u to the control limits.
   VecN clip_control(const VecN& u) const;
   /// End-effector position and velocity at x.

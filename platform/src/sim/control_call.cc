@@ -22,6 +22,14 @@ void prepare_call(SimAgent& agent, const VecN& x_view, double dt,
   in.u_max = agent.u_max().data();
   in.pair_count = count;
   in.pairs = pairs;
+  // At the same x as f and g: the controller weighs u - u0 where it
+  // linearises.
+  if (agent.has_control_metric()) {
+    agent.control_metric(x_view, &call->metric);
+    in.metric = call->metric.data();
+  } else {
+    in.metric = nullptr;
+  }
   bis_control_output& out = call->output;
   out = bis_control_output{};
   out.struct_size = sizeof(bis_control_output);

@@ -15,13 +15,15 @@ namespace bis::host {
 struct ControlCall {
   VecN u0, f, u, lg;
   MatN g;
+  MatN metric;  // the model's control metric, when it declares one
   bis_control_input input{};
   bis_control_output output{};
 };
 
-/// Fills call->input for `agent` at `x_view` with u0 (already in call->u0)
-/// and the `count` pairs at `pairs` (which must outlive the call), and
-/// resets call->output to write into call->u and call->lg.
+/// Fills call->input for `agent` at `x_view` with u0 (already in call->u0),
+/// f, g and (when the model declares one, else NULL) the control metric at
+/// `x_view`, and the `count` pairs at `pairs` (which must outlive the call),
+/// and resets call->output to write into call->u and call->lg.
 void prepare_call(SimAgent& agent, const VecN& x_view, double dt,
                   const bis_obstacle_pair* pairs, uint32_t count,
                   ControlCall* call);

@@ -44,6 +44,18 @@
 // point_jacobian: the point's parameter s on its link is its projection onto
 // the link (clamped to [0, 1]); on link 1 it is kept at least
 // min_base_offset from the base, as BIS does.
+//
+// Control metric (ABI 1.1): Q(x) = J^T J, J the 3 x 4 end-effector position
+// Jacobian. The control is the joint accelerations, so the end effector's
+// acceleration is J u + J_dot q_dot, and two controls u and u0 differ there
+// by J (u - u0) (the J_dot q_dot term is common): (u - u0)^T Q (u - u0) =
+// |J u - J u0|^2 compares them by what they do to the end effector, in
+// (m/s^2)^2, instead of by the joint accelerations' Euclidean distance. The
+// arm is redundant (four joints for a 3-D end-effector position), so Q is
+// symmetric positive semi-definite of rank 3 at generic states (lower at
+// singular ones): joint accelerations in J's null space (self-motion) cost
+// nothing. A controller that minimises this distance has to regularise Q
+// (for example Q + eps I) to make its problem strictly convex.
 #ifndef BIS_ROBOTS_ARM4DOF_ARM4DOF_HPP_
 #define BIS_ROBOTS_ARM4DOF_ARM4DOF_HPP_
 
@@ -263,6 +275,16 @@ class Arm4dof {
   void end_effector(const State& x, Vec3& position, Vec3& velocity) const {
     position = point(x, 2, 1.0);
     velocity = end_effector_velocity(x);
+  }
+
+  // See the header comment.
+  void control_metric(const State& x,
+                      Eigen::Matrix<double, 4, 4>& metric) const {
+    const Eigen::Matrix<double, 3, 4> jacobian = end_effector_jacobian(x);
+    for (int i = 0; i < 4; ++i) {  // exactly symmetric
+      for (int j = 0; j <= i; ++j)
+        metric(i, j) = metric(j, i) = jacobian.col(i).dot(jacobian.col(j));
+    }
   }
 
   Control reference_control(const State& x, const Vec3& goal_position,
