@@ -30,6 +30,7 @@ bis_add_host_test(host_scenario_set_test SOURCES scenario_set_test.cc)
 bis_add_host_test(host_generator_test SOURCES generator_test.cc)
 # Worlds with several humans and obstacles, Theorem 1 per constraint.
 bis_add_host_test(host_crowd_episode_test SOURCES crowd_episode_test.cc)
+bis_add_host_test(host_nullspace_episode_test SOURCES nullspace_episode_test.cc)
 
 # Analysis, diff and export: the diff and export tests also run the binary.
 # Each carries the label host_<name> (ctest -L host_diff).

@@ -701,11 +701,13 @@ TEST_F(ReportBrowser, EveryPlotHasAxesAndSeriesWithData) {
   ASSERT_FALSE(dom.empty());
   const auto all = plots(dom);
   // 5 trade-off plots, their zoomed panels (ReportShowsHowSureItIs checks
-  // which models have one), 2 profiles, 2 top views, 6 phase graphs (the
-  // methods of ball2d).
+  // which models have one), 2 profiles, alpha and beta over the same
+  // episode, 2 top views, 6 phase graphs (the methods of ball2d).
   const int zooms = count(dom, "id=\"tradeoff-zoom-");
   EXPECT_GE(zooms, 1);
-  EXPECT_EQ(all.size(), 15u + zooms);
+  EXPECT_EQ(all.size(), 17u + zooms);
+  EXPECT_EQ(count(dom, "id=\"profile-alpha\""), 1);
+  EXPECT_EQ(count(dom, "id=\"profile-beta\""), 1);
   std::vector<std::string> ids;
   for (const auto& p : all) {
     const std::string id = attribute(p, 0, "id");

@@ -385,9 +385,13 @@ std::string score_table_html(const bis::v1::ResultFile& result,
 }
 
 // One column of a trace over time, for every traced episode.
+// One trace column of every traced episode over time.
+using TraceColumn =
+    const google::protobuf::RepeatedField<double>& (*)(const bis::v1::Trace&);
+
 std::string profile_plot(const ReportData& data, const std::string& id,
                          const std::string& title, const std::string& y_label,
-                         bool rate) {
+                         TraceColumn column_of) {
   Plot plot;
   plot.id = id;
   plot.title = title;
@@ -398,7 +402,7 @@ std::string profile_plot(const ReportData& data, const std::string& id,
   double end = 0;
   for (const auto& t : data.episodes) {
     const auto& trace = t.episode.trace();
-    const auto& column = rate ? trace.distance_rate() : trace.distance();
+    const auto& column = column_of(trace);
     Series s{.name = t.method,
              .role = "profile",
              .kind = SeriesKind::kLine,
@@ -656,10 +660,29 @@ std::string report_html(const bis::v1::ResultFile& result,
            "</h2><p class=\"meta\">Each method at its "
            "hybrid-score configuration, the same scenario and human "
            "motion.</p><div class=\"figures\" id=\"profiles\">";
-    out += profile_plot(data, "profile-distance", "distance to the human",
-                        "d (m)", false);
-    out += profile_plot(data, "profile-rate", "relative speed", "d_dot (m/s)",
-                        true);
+    out += profile_plot(
+        data, "profile-distance", "distance to the human", "d (m)",
+        [](const bis::v1::Trace& t) -> const auto& { return t.distance(); });
+    out += profile_plot(
+        data, "profile-rate", "relative speed", "d_dot (m/s)",
+        [](const bis::v1::Trace& t) -> const auto& {
+          return t.distance_rate();
+        });
+    out +=
+        "</div><p class=\"meta\">The unified framework over the same "
+        "episode (Theorem 1): alpha, the control's component along "
+        "L_g phi of the critical pair (u^s = alpha L_g phi^T), and beta, "
+        "the size of its efficiency deviation orthogonal to L_g phi "
+        "(|u^e - u0^e|). The paper's five methods have beta = 0; a "
+        "metric other than the identity (the nullspace controller, "
+        "metric=diagonal) makes beta the compensation it buys.</p>"
+        "<div class=\"figures\" id=\"framework\">";
+    out += profile_plot(
+        data, "profile-alpha", "safety response alpha", "alpha (s^2/m^2)",
+        [](const bis::v1::Trace& t) -> const auto& { return t.alpha(); });
+    out += profile_plot(
+        data, "profile-beta", "efficiency deviation beta", "beta (m/s^2)",
+        [](const bis::v1::Trace& t) -> const auto& { return t.beta(); });
     out += "</div><div class=\"figures\" id=\"paths\">";
     std::vector<Plot> views;
     for (size_t i = 0; i < data.episodes.size() && i < 2; ++i)
