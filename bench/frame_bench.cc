@@ -8,6 +8,10 @@
 // crowd_frame/<robot>/<method>/H: the same frame in a world of H replayed
 // humans (generated with `bis generate --humans=H`, 30 s), each with its
 // Kalman filter and its pair: the cost of a frame per human.
+//
+// The weighted metrics: `nullspace` (base ssa, the model's metric: the
+// weighted QP on arm4dof, the base method elsewhere), nullspace_bounded
+// (the same with the box in the QP) and ssa_weighted (metric=diagonal).
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -53,12 +57,14 @@ const bis::v1::Scenario& crowd(int humans) {
 
 void frame(benchmark::State& state, const std::string& robot,
            const std::string& controller,
-           const bis::v1::Scenario* scenario = nullptr) {
+           const bis::v1::Scenario* scenario = nullptr,
+           const ParamSet& params = {}) {
   World& w = world();
   EpisodeRequest req;
   req.scenario = scenario ? scenario : &w.scenario;
   req.robot = &w.registry.get(robot, BIS_KIND_ROBOT);
   req.controller = &w.registry.get(controller, BIS_KIND_CONTROLLER);
+  req.controller_params = params;
   bis::v1::Options options;
   options.set_estimation(bis::v1::Options::KALMAN);
   options.set_safety_score(bis::v1::Options::BIS);
@@ -83,15 +89,42 @@ void frame(benchmark::State& state, const std::string& robot,
 const int registered = [] {
   for (const char* robot : {"ball2d", "ball3d", "unicycle", "scara", "arm4dof"})
     for (const char* method :
-         {"none", "pfm", "sma", "ssa", "bfm", "sss", "unified"})
+         {"none", "pfm", "sma", "ssa", "bfm", "sss", "unified", "nullspace"})
       benchmark::RegisterBenchmark(
           (std::string("frame/") + robot + "/" + method).c_str(),
           [robot = std::string(robot), method = std::string(method)](
               benchmark::State& s) { frame(s, robot, method); })
           ->Unit(benchmark::kMicrosecond);
+  // Variants with parameters: (name, plugin, parameters).
+  struct Variant {
+    const char* name;
+    const char* plugin;
+    ParamSet params;
+  };
+  const auto param_set = [](std::initializer_list<ParamSet::Entry> e) {
+    ParamSet p;
+    for (const auto& x : e) p.add(x);
+    return p;
+  };
+  static const Variant variants[] = {
+      {"nullspace_bounded", "nullspace", param_set({{"bounded", 1, ""}})},
+      {"ssa_weighted", "ssa",
+       param_set({{"metric", 1, "diagonal"},
+                  {"metric_w0", 4, ""},
+                  {"metric_w1", 2, ""},
+                  {"metric_w2", 2, ""}})},
+  };
+  for (const char* robot : {"scara", "arm4dof"})
+    for (const Variant& v : variants)
+      benchmark::RegisterBenchmark(
+          (std::string("frame/") + robot + "/" + v.name).c_str(),
+          [robot = std::string(robot), &v](benchmark::State& s) {
+            frame(s, robot, v.plugin, nullptr, v.params);
+          })
+          ->Unit(benchmark::kMicrosecond);
   for (const char* robot : {"ball3d", "scara", "arm4dof"})
     for (const char* method :
-         {"none", "pfm", "sma", "ssa", "bfm", "sss", "unified"})
+         {"none", "pfm", "sma", "ssa", "bfm", "sss", "unified", "nullspace"})
       for (int humans : {1, 2, 4, 8})
         benchmark::RegisterBenchmark(
             (std::string("crowd_frame/") + robot + "/" + method + "/" +
