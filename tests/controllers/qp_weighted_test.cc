@@ -165,6 +165,34 @@ TEST(controllers_qp_weighted, TheMetricChangesTheAnswer) {
   EXPECT_NEAR(s.multipliers[0], 1.6, 1e-14);
 }
 
+TEST(controllers_qp_weighted, ClosedFormEqualsActiveSetForOneHalfSpace) {
+  Rng rng(15);
+  int active = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    const int n = rng.integer(1, 8);
+    const Eigen::VectorXd u0 = 3.0 * rng.normal_vector(n);
+    const Eigen::VectorXd a = rng.normal_vector(n);
+    const double b = rng.normal();
+    const Eigen::MatrixXd q = random_metric(rng, n, trial % 2 ? 3 : 1);
+    const QpSolution c = project_halfspace_weighted(u0, q, a, b);
+    const QpSolution g = solve_weighted_projection_qp(
+        u0, q, a.transpose(), Eigen::VectorXd::Constant(1, b));
+    ASSERT_EQ(c.status, QpStatus::kOptimal);
+    ASSERT_EQ(g.status, QpStatus::kOptimal);
+    EXPECT_LE((c.u - g.u).norm(), 1e-10 * (1 + u0.norm())) << trial;
+    EXPECT_NEAR(c.multipliers[0], g.multipliers[0],
+                1e-10 * (1 + g.multipliers[0]));
+    active += c.active_count;
+  }
+  EXPECT_GT(active, 300);
+  Eigen::MatrixXd semi = Eigen::MatrixXd::Identity(2, 2);
+  semi(1, 1) = 0;
+  EXPECT_EQ(project_halfspace_weighted(Eigen::VectorXd::Ones(2), semi,
+                                       Eigen::VectorXd::Ones(2), 0)
+                .status,
+            QpStatus::kInvalid);
+}
+
 TEST(controllers_qp_weighted, IdentityMetricIsTheEuclideanSolverBitForBit) {
   Rng rng(13);
   for (int trial = 0; trial < 500; ++trial) {

@@ -397,6 +397,47 @@ inline QpSolution solve_weighted_projection_qp(
   return detail::solve_gi(u0, &l_inv_t, a, b, u_min, u_max);
 }
 
+/// Closed form for one half-space a . u <= b in the metric q (symmetric
+/// positive definite): u = u0 - lambda q^-1 a with
+/// lambda = max(0, a . u0 - b) / (a . q^-1 a), the multiplier. a == 0 as in
+/// project_halfspace; kInvalid when the sizes disagree or q is not positive
+/// definite.
+inline QpSolution project_halfspace_weighted(
+    const Eigen::Ref<const Eigen::VectorXd>& u0,
+    const Eigen::Ref<const Eigen::MatrixXd>& q,
+    const Eigen::Ref<const Eigen::VectorXd>& a, double b) {
+  QpSolution s;
+  const int n = static_cast<int>(u0.size());
+  if (n < 1 || n > kMaxDim || a.size() != n || q.rows() != n || q.cols() != n) {
+    s.status = QpStatus::kInvalid;
+    return s;
+  }
+  s.u = u0;
+  s.multipliers = QpVec::Zero(1);
+  const QpSquare qn = q;
+  const Eigen::LLT<QpSquare> llt(qn);
+  if (llt.info() != Eigen::Success ||
+      !(llt.matrixLLT().diagonal().array() > 0.0).all()) {
+    s.status = QpStatus::kInvalid;
+    return s;
+  }
+  const VecN w = llt.solve(VecN(a));
+  const double norm = a.dot(w);
+  const double violation = a.dot(u0) - b;
+  if (a.squaredNorm() == 0.0) {
+    s.status = b >= 0.0 ? QpStatus::kOptimal : QpStatus::kInfeasible;
+    return s;
+  }
+  s.status = QpStatus::kOptimal;
+  if (violation > 0.0) {
+    const double lambda = violation / norm;
+    s.u -= lambda * w;
+    s.multipliers[0] = lambda;
+    s.active_count = 1;
+  }
+  return s;
+}
+
 /// solve_weighted_projection_qp without box bounds.
 inline QpSolution solve_weighted_projection_qp(
     const Eigen::Ref<const Eigen::VectorXd>& u0,

@@ -134,11 +134,16 @@ template <class Rows, class Rhs>
 QpSolution project(const VecN& target, const QpSquare* q, const Rows& rows,
                    const Rhs& rhs, bool bounded, const ControlInput& in) {
   const VecN none(0);
-  if (q != nullptr)
+  if (q != nullptr) {
+    if (!bounded && rows.rows() == 1) {
+      const VecN normal = rows.row(0).transpose();
+      return project_halfspace_weighted(target, *q, normal, rhs[0]);
+    }
     return bounded ? solve_weighted_projection_qp(target, *q, rows, rhs,
                                                   in.u_min, in.u_max)
                    : solve_weighted_projection_qp(target, *q, rows, rhs, none,
                                                   none);
+  }
   if (!bounded && rows.rows() == 1) {
     const VecN normal = rows.row(0).transpose();  // contiguous: no copy in Ref
     return project_halfspace(target, normal, rhs[0]);
