@@ -24,6 +24,9 @@ add_library(bis_host STATIC
   analysis/track_analysis.cc
   analysis/track_report.cc
   analysis/uncertainty.cc
+  analysis/equal_safety.cc
+  analysis/equal_safety_report.cc
+  analysis/resampling.cc
   diff/result_diff.cc
   experiment/experiment_plan.cc
   export/result_table.cc
@@ -55,6 +58,7 @@ add_library(bis_host STATIC
   report/replay_page.cc
   report/report_data.cc
   report/report_page.cc
+  report/equal_safety_html.cc
   report/svg.cc)
 target_include_directories(bis_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

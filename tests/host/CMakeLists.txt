@@ -31,6 +31,8 @@ bis_add_host_test(host_generator_test SOURCES generator_test.cc)
 # Worlds with several humans and obstacles, Theorem 1 per constraint.
 bis_add_host_test(host_crowd_episode_test SOURCES crowd_episode_test.cc)
 bis_add_host_test(host_nullspace_episode_test SOURCES nullspace_episode_test.cc)
+bis_add_host_test(host_bundled_experiments_test
+                  SOURCES bundled_experiments_test.cc)
 
 # Analysis, diff and export: the diff and export tests also run the binary.
 # Each carries the label host_<name> (ctest -L host_diff).
@@ -38,6 +40,9 @@ bis_add_gtest(host_analysis_test SOURCES analysis_test.cc LIBS bis_host
               LABELS host_analysis)
 bis_add_gtest(host_uncertainty_test SOURCES uncertainty_test.cc LIBS bis_host
               LABELS host_analysis)
+# Methods against their baselines at equal safety (hand-made samples).
+bis_add_gtest(host_equal_safety_test SOURCES equal_safety_test.cc
+              LIBS bis_host LABELS host_analysis)
 bis_add_host_test(host_reference_comparison_test
                   SOURCES reference_comparison_test.cc LABELS host_analysis)
 foreach(t diff export)
@@ -68,6 +73,9 @@ bis_add_host_test(host_report_test SOURCES report_test.cc)
 bis_add_host_test(host_episode_test SOURCES episode_test.cc)
 # bis leaderboard: tracks, statistics, contenders (the example controller).
 bis_add_host_test(host_leaderboard_test SOURCES leaderboard_test.cc)
+# bis leaderboard with baselines: the equal-safety section in every output.
+bis_add_host_test(host_equal_safety_leaderboard_test
+                  SOURCES equal_safety_leaderboard_test.cc)
 # The original benchmark's scenarios: bis import-original and scenarios/original.
 bis_add_host_test(host_original_import_test SOURCES original_import_test.cc)
 # Fidelity: the Table I experiment against the original benchmark's result

@@ -13,11 +13,15 @@ bool qualifies(const TradeoffPoint& point, HybridRule rule) {
   return false;
 }
 
-HybridScore hybrid_score(const std::vector<TradeoffPoint>& points,
-                         HybridRule rule) {
+namespace {
+
+// The best of the points that pass `admit`: one selection and tie-break
+// for every rule.
+template <typename Admit>
+HybridScore best_of(const std::vector<TradeoffPoint>& points, Admit admit) {
   const TradeoffPoint* best = nullptr;
   for (const auto& p : points) {
-    if (!qualifies(p, rule)) continue;
+    if (!admit(p)) continue;
     // Strict comparisons keep the first listed on a complete tie.
     const bool better =
         best == nullptr || p.efficiency > best->efficiency ||
@@ -32,6 +36,21 @@ HybridScore hybrid_score(const std::vector<TradeoffPoint>& points,
     score.configuration = best->configuration;
   }
   return score;
+}
+
+}  // namespace
+
+HybridScore hybrid_score(const std::vector<TradeoffPoint>& points,
+                         HybridRule rule) {
+  return best_of(points,
+                 [rule](const TradeoffPoint& p) { return qualifies(p, rule); });
+}
+
+HybridScore hybrid_score_below(const std::vector<TradeoffPoint>& points,
+                               double threshold) {
+  return best_of(points, [threshold](const TradeoffPoint& p) {
+    return p.episodes > 0 && p.failed == 0 && p.collisions < threshold;
+  });
 }
 
 }  // namespace bis::host

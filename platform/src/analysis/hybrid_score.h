@@ -47,6 +47,15 @@ bool qualifies(const TradeoffPoint& point, HybridRule rule);
 HybridScore hybrid_score(const std::vector<TradeoffPoint>& points,
                          HybridRule rule);
 
+/// The BIS rule with another collision threshold: the hybrid score over the
+/// points with mean collisions per episode strictly below `threshold` (and,
+/// as qualifies() requires, all episodes OK), with hybrid_score()'s
+/// tie-break. With kBisCollisionThreshold it is hybrid_score(points,
+/// HybridRule::kBis), to the bit. The equal-safety comparison scores
+/// methods at several such thresholds.
+HybridScore hybrid_score_below(const std::vector<TradeoffPoint>& points,
+                               double threshold);
+
 }  // namespace bis::host
 
 #endif  // BIS_HOST_ANALYSIS_HYBRID_SCORE_H_

@@ -30,17 +30,22 @@ TrackAnalysis analyze_track(const bis::v1::ResultFile& result,
   t.options = options;
   t.robots = analyze_results(result);
   const std::vector<ModelSamples> samples = model_samples(result);
+  const bool baselines = declares_baselines(result);
   for (const auto& r : t.robots) {
     const ModelSamples* found = nullptr;
     for (const auto& s : samples)
       if (s.robot == r.robot) found = &s;
     t.uncertainty.push_back(found ? analyze_uncertainty(*found, options)
                                   : ModelUncertainty{});
+    if (baselines)
+      t.equal_safety.push_back(
+          model_equal_safety(result, r.robot, found, options));
   }
   for (size_t i = 0; i < t.robots.size(); ++i) {
     TrackModel model;
     model.robot = &t.robots[i];
     model.uncertainty = &t.uncertainty[i];
+    if (baselines) model.equal_safety = &t.equal_safety[i];
     for (const auto& m : t.robots[i].methods) {
       TrackEntry e;
       e.method = &m;

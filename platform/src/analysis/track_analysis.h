@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/equal_safety.h"
 #include "analysis/method_analysis.h"
 #include "analysis/uncertainty.h"
 #include "bis/result.pb.h"
@@ -34,6 +35,9 @@ struct TrackModel {
   const ModelUncertainty* uncertainty = nullptr;
   /// In RobotAnalysis::methods order.
   std::vector<TrackEntry> entries;
+  /// The methods against their baselines at equal safety; null when the
+  /// track declares no baseline.
+  const ModelEqualSafety* equal_safety = nullptr;
 };
 
 /// A result analysed for the leaderboard. `models` points into `robots`
@@ -50,14 +54,20 @@ struct TrackAnalysis {
   const bis::v1::ResultFile* result = nullptr;
   std::vector<RobotAnalysis> robots;
   std::vector<ModelUncertainty> uncertainty;  // same order as robots
+  /// Same order as robots when the result declares a baseline
+  /// (declares_baselines), else empty.
+  std::vector<ModelEqualSafety> equal_safety;
   std::vector<TrackModel> models;
   UncertaintyOptions options;
 };
 
 /// Analyses `result` (which must outlive the track): trade-off points,
 /// frontiers and hybrid scores (analyze_results), their bootstrap
-/// uncertainty (analyze_uncertainty per model), and the paper's Table I
-/// value of every (model, method) the paper has when `paper_table`.
+/// uncertainty (analyze_uncertainty per model), each declared (method,
+/// baseline) pair at equal safety on the same resamples
+/// (model_equal_safety, only when the result declares a baseline), and the
+/// paper's Table I value of every (model, method) the paper has when
+/// `paper_table`.
 TrackAnalysis analyze_track(const bis::v1::ResultFile& result,
                             std::string title, bool paper_table,
                             const UncertaintyOptions& options = {});

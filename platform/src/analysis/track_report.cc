@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "analysis/equal_safety_report.h"
 #include "analysis/paper_table.h"
 
 namespace bis::host {
@@ -147,6 +148,7 @@ std::string track_text(const TrackAnalysis& t) {
              "  " + paper_text(e) + "\n";
     }
     out += "  " + correlation_line(*m.uncertainty) + "\n";
+    out += equal_safety_text(m);
   }
   return out;
 }
@@ -262,6 +264,7 @@ std::string tracks_markdown(const std::vector<TrackAnalysis>& tracks) {
              iv + " | " + p + " | " +
              correlation_verdict_text(correlation_verdict(u)) + " |\n";
     }
+    out += equal_safety_markdown(t);
   }
   return out;
 }
@@ -302,6 +305,8 @@ bis::v1::Track track_message(const TrackAnalysis& t) {
     board->set_p_negative_correlation(mu.p_negative_correlation);
     board->set_correlation_verdict(
         correlation_verdict_text(correlation_verdict(mu)));
+    if (m.equal_safety)
+      set_equal_safety(*m.equal_safety, board->mutable_equal_safety());
     const auto order = entry_order(m);
     for (size_t j : order) {
       const TrackEntry& e = m.entries[j];

@@ -3,7 +3,8 @@
 // method's probability of being best, its selection-corrected score, the
 // probability of improvement between methods, and per model whether
 // efficiency and safety trade off (their correlation over the
-// configurations, with its interval).
+// configurations, with its interval); for a track that declares baselines,
+// each method against its baseline at equal safety (equal_safety_report.h).
 #ifndef BIS_HOST_ANALYSIS_TRACK_REPORT_H_
 #define BIS_HOST_ANALYSIS_TRACK_REPORT_H_
 
@@ -23,14 +24,18 @@ std::vector<size_t> entry_order(const TrackModel& model);
 /// hybrid score, its interval, P(null), P(best), the held-out score and the
 /// paper's value ("!" where the paper's value is outside what we measured),
 /// then the model's efficiency-safety correlation line: "efficiency-safety
-/// correlation r = R [LO, HI], P(r < 0) = P: VERDICT; READING".
+/// correlation r = R [LO, HI], P(r < 0) = P: VERDICT; READING", then, when
+/// the track declares baselines, a line per (method, baseline) pair
+/// (equal_safety_text).
 std::string track_text(const TrackAnalysis& track);
 
 /// Every track as one Markdown page: per track the score table with
 /// intervals and the paper's values, P(best), held-out scores, the
 /// configurations behind the scores, per model the probability of
-/// improvement of every method over every other, and a table of each
-/// model's efficiency-safety correlation with its verdict.
+/// improvement of every method over every other, a table of each
+/// model's efficiency-safety correlation with its verdict and, only for a
+/// track that declares baselines, its "Efficiency at equal safety" section
+/// (equal_safety_markdown).
 std::string tracks_markdown(const std::vector<TrackAnalysis>& tracks);
 
 /// The track as a message (every number of the text and more: each

@@ -13,6 +13,7 @@
 
 #include "analysis/hybrid_score.h"
 #include "analysis/method_points.h"
+#include "analysis/resampling.h"
 #include "sim/random_stream.h"
 
 namespace bis::host {
@@ -74,38 +75,14 @@ struct Tables {
   std::vector<double> efficiency, collisions, safety;
 };
 
-std::vector<double> transpose(const std::vector<std::vector<double>>& rows,
-                              int scenarios) {
-  const size_t n = rows.size();
-  std::vector<double> t(n * scenarios);
-  for (size_t c = 0; c < n; ++c)
-    for (int s = 0; s < scenarios; ++s) t[s * n + c] = rows[c][s];
-  return t;
-}
-
 Tables tables(const ModelSamples& samples, int scenarios) {
   Tables t;
   t.configurations = static_cast<int>(samples.method_of.size());
   t.scenarios = scenarios;
-  t.efficiency = transpose(samples.efficiency, scenarios);
-  t.collisions = transpose(samples.collisions, scenarios);
-  t.safety = transpose(samples.safety, scenarios);
+  t.efficiency = scenario_major(samples.efficiency, scenarios);
+  t.collisions = scenario_major(samples.collisions, scenarios);
+  t.safety = scenario_major(samples.safety, scenarios);
   return t;
-}
-
-// out[c] = sum_s w[s] x[s][c] / divisor for one metric. The sum runs in
-// scenario order whatever the weights, so configurations with equal data get
-// bitwise equal means and ties stay ties.
-void weighted_mean(const double* w, double divisor, int configurations,
-                   int scenarios, const double* x, double* out) {
-  std::fill(out, out + configurations, 0.0);
-  for (int s = 0; s < scenarios; ++s) {
-    const double ws = w[s];
-    if (ws == 0) continue;  // adds +-0 to every sum: nothing
-    const double* row = x + static_cast<size_t>(s) * configurations;
-    for (int c = 0; c < configurations; ++c) out[c] += ws * row[c];
-  }
-  for (int c = 0; c < configurations; ++c) out[c] /= divisor;
 }
 
 // The means of all three metrics under one weight vector (a resample's
@@ -120,12 +97,12 @@ struct Means {
 
 void weighted_means(const double* w, double divisor, const Tables& t,
                     Means& out) {
-  weighted_mean(w, divisor, t.configurations, t.scenarios, t.efficiency.data(),
-                out.efficiency.data());
-  weighted_mean(w, divisor, t.configurations, t.scenarios, t.collisions.data(),
-                out.collisions.data());
-  weighted_mean(w, divisor, t.configurations, t.scenarios, t.safety.data(),
-                out.safety.data());
+  weighted_column_means(w, divisor, t.configurations, t.scenarios,
+                        t.efficiency.data(), out.efficiency.data());
+  weighted_column_means(w, divisor, t.configurations, t.scenarios,
+                        t.collisions.data(), out.collisions.data());
+  weighted_column_means(w, divisor, t.configurations, t.scenarios,
+                        t.safety.data(), out.safety.data());
 }
 
 // The points of each method, built once and refilled for every resample so
@@ -323,16 +300,11 @@ ModelUncertainty analyze_uncertainty(const ModelSamples& samples,
       pearson(means.efficiency.data(), means.safety.data(), complete);
 
   // The resamples as multiplicities, drawn once for the whole model (S
-  // scenario indices per resample, in resample order) and kept both
-  // resample-major, [r * S + s], and scenario-major, [s * R + r].
-  std::vector<double> weights(static_cast<size_t>(R) * S, 0.0);
-  {
-    boost::random::mt19937_64 engine(options.seed);
-    boost::random::uniform_int_distribution<int> pick(0, S - 1);
-    for (int r = 0; r < R; ++r)
-      for (int i = 0; i < S; ++i)
-        weights[static_cast<size_t>(r) * S + pick(engine)] += 1;
-  }
+  // scenario indices per resample, in resample order; bootstrap_weights,
+  // which the equal-safety comparison draws too, to be paired with these)
+  // and kept both resample-major, [r * S + s], and scenario-major,
+  // [s * R + r].
+  const std::vector<double> weights = bootstrap_weights(S, R, options.seed);
   std::vector<double> weights_t(weights.size());
   for (int r = 0; r < R; ++r)
     for (int s = 0; s < S; ++s)

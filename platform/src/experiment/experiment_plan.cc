@@ -51,6 +51,53 @@ std::vector<Assignment> expand(const bis::v1::PluginGrid& grid,
   return points;
 }
 
+// The suffix of an error naming an unknown name: "; did you mean 'X'?" for
+// a near candidate, else nothing.
+std::string suggestion(const std::string& name,
+                       const std::vector<std::string>& names) {
+  const std::string near = nearest_name(name, names);
+  return near.empty() ? std::string() : "; did you mean '" + near + "'?";
+}
+
+// Every controller grid's baseline names another method (label) of this
+// experiment, and the grids of one method agree on it, so that the
+// analysis of the result (which finds the baseline in each configuration)
+// sees one baseline per method. `labels[i]` is controllers[i]'s method.
+void check_baselines(const bis::v1::Experiment& e,
+                     const std::vector<std::string>& labels,
+                     const std::string& file) {
+  std::vector<std::string> methods;
+  for (const auto& l : labels)
+    if (std::find(methods.begin(), methods.end(), l) == methods.end())
+      methods.push_back(l);
+  auto quoted = [](const std::string& b) {
+    return b.empty() ? std::string("none") : "'" + printable(b) + "'";
+  };
+  for (int c = 0; c < e.controllers_size(); ++c) {
+    const std::string& b = e.controllers(c).baseline();
+    const std::string where =
+        file + ": controllers[" + std::to_string(c) + "].baseline: ";
+    if (b == labels[c])
+      throw FileError(where +
+                      "expected the label of another method, got the grid's "
+                      "own ('" +
+                      printable(b) + "')");
+    if (!b.empty() &&
+        std::find(methods.begin(), methods.end(), b) == methods.end())
+      throw FileError(where +
+                      "expected the label of another controller of this "
+                      "experiment, got '" +
+                      printable(b) + "'" + suggestion(b, methods));
+    for (int d = 0; d < c; ++d)
+      if (labels[d] == labels[c] && e.controllers(d).baseline() != b)
+        throw FileError(where + "expected " +
+                        quoted(e.controllers(d).baseline()) +
+                        " as in controllers[" + std::to_string(d) +
+                        "] (every grid of '" + printable(labels[c]) +
+                        "' names the same baseline), got " + quoted(b));
+  }
+}
+
 }  // namespace
 
 RunPlan plan_experiment(const bis::v1::Experiment& e,
@@ -79,15 +126,12 @@ RunPlan plan_experiment(const bis::v1::Experiment& e,
     // Controllers: the robot models (names or labels) the grid is for;
     // empty for all.
     std::vector<std::string> robots;
+    // Controllers: the method compared with at equal safety, or empty.
+    std::string baseline;
   };
   std::vector<Point> robots, controllers;
   auto robot_name = [](const Point& r) {
     return r.label.empty() ? std::string(r.plugin->name()) : r.label;
-  };
-  auto suggestion = [](const std::string& name,
-                       const std::vector<std::string>& names) {
-    const std::string near = nearest_name(name, names);
-    return near.empty() ? std::string() : "; did you mean '" + near + "'?";
   };
   for (int r = 0; r < e.robots_size(); ++r) {
     const std::string where = file + ": robots[" + std::to_string(r) + "]";
@@ -97,10 +141,15 @@ RunPlan plan_experiment(const bis::v1::Experiment& e,
     } catch (const LoadError& err) {
       throw LoadError(where + ".plugin: " + err.what());
     }
+    if (!e.robots(r).baseline().empty())
+      throw FileError(where + ".baseline: expected none (a baseline is a " +
+                      "controller grid's: the method it is compared with), " +
+                      "got '" + printable(e.robots(r).baseline()) + "'");
     for (const auto& a : expand(e.robots(r), where))
       robots.push_back(
-          {p, resolve_params(*p, a, where), e.robots(r).label(), {}});
+          {p, resolve_params(*p, a, where), e.robots(r).label(), {}, {}});
   }
+  std::vector<std::string> labels;  // each controller grid's method
   for (int c = 0; c < e.controllers_size(); ++c) {
     const std::string where = file + ": controllers[" + std::to_string(c) + "]";
     const Plugin* p;
@@ -110,6 +159,8 @@ RunPlan plan_experiment(const bis::v1::Experiment& e,
       throw LoadError(where + ".plugin: " + err.what());
     }
     const auto& grid = e.controllers(c);
+    labels.push_back(grid.label().empty() ? std::string(p->name())
+                                          : grid.label());
     std::vector<std::string> only(grid.robots().begin(), grid.robots().end());
     for (size_t i = 0; i < only.size(); ++i) {
       const bool known =
@@ -125,9 +176,10 @@ RunPlan plan_experiment(const bis::v1::Experiment& e,
       }
     }
     for (const auto& a : expand(grid, where))
-      controllers.push_back(
-          {p, resolve_params(*p, a, where), grid.label(), only});
+      controllers.push_back({p, resolve_params(*p, a, where), grid.label(),
+                             only, grid.baseline()});
   }
+  check_baselines(e, labels, file);
   if (robots.size() * controllers.size() > kMaxConfigurations)
     throw FileError(file + ": robots x controllers: expected at most " +
                     std::to_string(kMaxConfigurations) +
@@ -144,6 +196,7 @@ RunPlan plan_experiment(const bis::v1::Experiment& e,
       spec.controller = c.plugin;
       spec.controller_params = c.params;
       spec.label = c.label;
+      spec.baseline = c.baseline;
       plan.configs.push_back(std::move(spec));
     }
   }

@@ -12,9 +12,12 @@ namespace bis::host {
 
 /// Expands `experiment` (read from `path`): each robot grid point x each
 /// controller grid point, in file order with the last axis varying fastest.
-/// Every plugin name and parameter value is checked first; an error names
-/// the file, the field and what was expected (ParamError, LoadError or
-/// FileError). Scenarios load from the folder named relative to the file.
+/// Every plugin name and parameter value is checked first, and every
+/// baseline (a controller grid's: the label of another method of the
+/// experiment, the same for every grid of one method; none on a robot
+/// grid); an error names the file, the field and what was expected
+/// (ParamError, LoadError or FileError). Scenarios load from the folder named
+/// relative to the file.
 RunPlan plan_experiment(const bis::v1::Experiment& experiment,
                         const std::filesystem::path& path,
                         const PluginRegistry& registry);

@@ -221,6 +221,7 @@ ReportData collect_report_data(const bis::v1::ResultFile& result,
   // leaderboard's tracks do.
   data.uncertainty_options = selection.uncertainty;
   const std::vector<ModelSamples> samples = model_samples(result);
+  const bool baselines = declares_baselines(result);
   for (const auto& r : data.robots) {
     const ModelSamples* found = nullptr;
     for (const auto& s : samples)
@@ -228,6 +229,9 @@ ReportData collect_report_data(const bis::v1::ResultFile& result,
     data.uncertainty.push_back(
         found ? analyze_uncertainty(*found, selection.uncertainty)
               : ModelUncertainty{});
+    if (baselines)
+      data.equal_safety.push_back(
+          model_equal_safety(result, r.robot, found, selection.uncertainty));
   }
   double dt = 0.05;  // the bundled scenarios' frame period
   try {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/equal_safety.h"
 #include "analysis/method_analysis.h"
 #include "analysis/uncertainty.h"
 #include "bis/result.pb.h"
@@ -110,9 +111,13 @@ struct ReportData {
   /// empty ModelUncertainty, resamples 0, for a model without samples).
   std::vector<ModelUncertainty> uncertainty;
   UncertaintyOptions uncertainty_options;  // what `uncertainty` used
-  std::string robot;                       // of the traced episodes
-  std::string scenario;                    // of the traced episodes
-  double frame_period = 0.05;              // s, of that scenario
+  /// The methods against their baselines at equal safety, on the same
+  /// resamples, aligned with `robots`; empty when the result declares no
+  /// baseline (declares_baselines).
+  std::vector<ModelEqualSafety> equal_safety;
+  std::string robot;           // of the traced episodes
+  std::string scenario;        // of the traced episodes
+  double frame_period = 0.05;  // s, of that scenario
   std::vector<TracedEpisode> episodes;
   std::vector<PhaseField> phases;
   /// Why a figure is missing or may differ, one sentence each.
@@ -124,7 +129,8 @@ const MethodUncertainty* find_method(const ModelUncertainty& model,
                                      const std::string& method);
 
 /// Analyses `result` (trade-off points, frontiers, hybrid scores and their
-/// uncertainty with selection.uncertainty), re-simulates the selected
+/// uncertainty with selection.uncertainty, and the declared baselines at
+/// equal safety on the same resamples), re-simulates the selected
 /// episodes and evaluates the phase fields (each method of the result's
 /// first ball model, at its representative configuration). Throws
 /// AnalysisError for episodes model_samples refuses (always) and for a bad

@@ -9,6 +9,7 @@
 #include "analysis/paper_table.h"
 #include "analysis/score_table.h"
 #include "loader/params.h"
+#include "report/equal_safety_html.h"
 #include "report/plot.h"
 #include "report/svg.h"
 #include "sim/random_stream.h"
@@ -653,6 +654,7 @@ std::string report_html(const bis::v1::ResultFile& result,
       "the bootstrap is of the rule above).</p>";
   out += score_table_html(result, data.robots, nullptr, HybridRule::kStrict,
                           "scores-strict");
+  out += equal_safety_html(data);
 
   if (!data.episodes.empty()) {
     out += "<h2>Trajectory profile: " + escape(data.scenario) + " on " +

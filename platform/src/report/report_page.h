@@ -20,7 +20,9 @@ std::string method_color(const std::string& label);
 /// marked with the score's bootstrap interval as a vertical bar), a zoomed
 /// panel over the safer half of the configurations and every hybrid-score
 /// configuration, and the chart of each method's P(best) and P(null); the
-/// hybrid-score tables with intervals and P(best); the distance and
+/// hybrid-score tables with intervals and P(best); when the result declares
+/// baselines, each method against its baseline at equal safety
+/// (equal_safety_html); the distance and
 /// relative-speed profiles of the traced episodes over the episode's
 /// length, the top views of the first two side by side and the phase
 /// graphs, then the notes. Draws only: every statistic comes from `data`.

@@ -128,6 +128,7 @@ bis::v1::ResultFile result_skeleton(const RunPlan& plan) {
     cfg->set_controller_label(
         c.label.empty() ? std::string(c.controller->name()) : c.label);
     copy_params(c.controller_params, cfg->mutable_controller_params());
+    cfg->set_baseline(c.baseline);
   }
   return result;
 }

@@ -24,6 +24,9 @@ struct ConfigSpec {
   const Plugin* controller = nullptr;
   ParamSet controller_params;
   std::string label;  // display name of the controller; its name if empty
+  /// The label of the method this one is compared with at equal safety
+  /// (PluginGrid.baseline, stored as Configuration.baseline); empty: none.
+  std::string baseline;
 };
 
 /// Everything one run or sweep executes.
