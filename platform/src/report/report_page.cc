@@ -680,10 +680,10 @@ std::string report_html(const bis::v1::ResultFile& result,
         "metric=diagonal) makes beta the compensation it buys.</p>"
         "<div class=\"figures\" id=\"framework\">";
     out += profile_plot(
-        data, "profile-alpha", "safety response alpha", "alpha (s^2/m^2)",
+        data, "profile-alpha", "safety response alpha", "alpha",
         [](const bis::v1::Trace& t) -> const auto& { return t.alpha(); });
     out += profile_plot(
-        data, "profile-beta", "efficiency deviation beta", "beta (m/s^2)",
+        data, "profile-beta", "efficiency deviation beta", "beta (units of u)",
         [](const bis::v1::Trace& t) -> const auto& { return t.beta(); });
     out += "</div><div class=\"figures\" id=\"paths\">";
     std::vector<Plot> views;
