@@ -1,22 +1,15 @@
 // Every controller's compute_control runs without touching the heap: Eigen's
 // runtime allocation check is armed around the calls (this file is its own
 // test program so that the check's macros apply to everything it compiles).
-#define EIGEN_RUNTIME_NO_MALLOC
-#include <atomic>
-namespace {
-std::atomic<int> eigen_failures{0};
-}
-// Count failed Eigen assertions (including "heap allocation is forbidden")
-// instead of aborting, also in Release builds.
-#define eigen_assert(x)         \
-  do {                          \
-    if (!(x)) ++eigen_failures; \
-  } while (false)
+// clang-format off
+#include "controllers/eigen_no_malloc.hpp"  // first: before Eigen
+// clang-format on
 
 #include <gtest/gtest.h>
 
 #include "controllers/bfm/bfm.hpp"
 #include "controllers/none/none.hpp"
+#include "controllers/nullspace/nullspace.hpp"
 #include "controllers/pfm/pfm.hpp"
 #include "controllers/random_inputs.hpp"
 #include "controllers/sma/sma.hpp"
@@ -43,6 +36,9 @@ void expect_no_allocation(const ParamList& params) {
     for (int i = 0; i < 1 + trial % 4; ++i) add_random_pair(rng, s, 0.3, 3.0);
     s.u_min = -Eigen::VectorXd::Constant(6, 2.0);
     s.u_max = Eigen::VectorXd::Constant(6, 2.0);
+    // A model metric (used by metric=model and nullspace, ignored else).
+    const Eigen::MatrixXd j = rng.normal_matrix(3, 6);
+    s.metric = j.transpose() * j;
     Eigen::VectorXd u(6), lg(6);
     bis_control_output out{};
     out.struct_size = sizeof(out);
@@ -83,6 +79,15 @@ TEST(controllers_no_allocation, Sss) {
 }
 TEST(controllers_no_allocation, Unified) {
   expect_no_allocation<controllers::Unified>({{"gate", 0}, {"bounded", 1}});
+}
+// The weighted metrics: the Cholesky factor, the closed form and the
+// active-set solver in the metric all live in fixed-capacity storage.
+TEST(controllers_no_allocation, WeightedMetrics) {
+  expect_no_allocation<controllers::Ssa>({{"metric", 1}, {"metric_w0", 3}});
+  expect_no_allocation<controllers::Ssa>({{"metric", 2}, {"bounded", 1}});
+  expect_no_allocation<controllers::Bfm>({{"metric", 2}});
+  expect_no_allocation<controllers::Nullspace>({});
+  expect_no_allocation<controllers::Nullspace>({{"base", 1}, {"bounded", 1}});
 }
 
 // The check is armed: an allocating Eigen operation is counted.

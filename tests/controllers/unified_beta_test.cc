@@ -5,18 +5,11 @@
 // inactive constraint, SSA's gate) or be reported as NaN (Q not positive
 // definite), and that the closed forms do not touch the heap.
 //
-// Eigen's runtime allocation check, armed only around the calls under test
-// (the dense reference computations allocate freely): failed Eigen
-// assertions are counted instead of aborting, also in Release builds.
-#define EIGEN_RUNTIME_NO_MALLOC
-#include <atomic>
-namespace {
-std::atomic<int> eigen_failures{0};
-}
-#define eigen_assert(x)         \
-  do {                          \
-    if (!(x)) ++eigen_failures; \
-  } while (false)
+// Eigen's runtime allocation check is armed only around the calls under
+// test (the dense reference computations allocate freely).
+// clang-format off
+#include "controllers/eigen_no_malloc.hpp"  // first: before Eigen
+// clang-format on
 
 #include <gtest/gtest.h>
 
