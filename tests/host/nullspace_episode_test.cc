@@ -2,7 +2,9 @@
 // compensation): on the redundant arm4dof the host hands it the model's
 // metric and, on every frame where its base method's QP is feasible, it
 // satisfies every constraint the base method enforces, as the base method
-// does, while its efficiency deviation beta is nonzero where it compensates;
+// does, while its efficiency deviation beta is nonzero where it compensates
+// and, on every frame with its one constraint binding, equal to
+// unified.hpp's closed form in the metric (Theorem 1 with beta != 0);
 // on SCARA, which declares no metric, its episodes are its base method's
 // bit for bit.
 #include <gtest/gtest.h>
@@ -112,7 +114,7 @@ TEST_F(Nullspace, KeepsItsBaseMethodsConstraintsOnEveryFeasibleFrame) {
       b.params.add({"bounded", double(bounded), ""});
       b.nullspace_params.add({"bounded", double(bounded), ""});
       Controller base(registry_.get(b.name, BIS_KIND_CONTROLLER), b.params);
-      int frames = 0, feasible = 0, compensated = 0;
+      int frames = 0, feasible = 0, compensated = 0, closed_form = 0;
       for (const auto& s : scenarios_) {
         Episode e;
         EpisodeStepper stepper(
@@ -142,6 +144,24 @@ TEST_F(Nullspace, KeepsItsBaseMethodsConstraintsOnEveryFeasibleFrame) {
           EXPECT_LE(violation(b, *c.input, c.output->u),
                     std::max(tol, violation(b, *c.input, u)))
               << where;
+          // Theorem 1 with a nonzero beta: with its one constraint binding
+          // (one human, no box) the decomposition's beta is unified.hpp's
+          // closed form in the metric the controller used.
+          if (bounded || c.input->pair_count != 1 ||
+              c.output->active_constraints != 1 || !c.output->intervened)
+            continue;
+          const int nu = static_cast<int>(c.input->control_dim);
+          const Eigen::Map<const Eigen::MatrixXd> w(c.input->metric, nu, nu);
+          Eigen::MatrixXd q = 0.5 * (w + w.transpose());
+          q.diagonal().array() += 1e-3 * w.diagonal().cwiseAbs().maxCoeff();
+          const Eigen::Map<const Eigen::VectorXd> un(c.output->u, nu),
+              u0(c.input->u0, nu), lgn(c.output->lg_phi, nu);
+          const Decomposition d = decompose(un, u0, lgn, c.output->phi,
+                                            c.output->lf_phi, c.output->slack);
+          const double beta =
+              b.gate ? ssa_beta(d, lgn, q) : bfm_beta(d, lgn, q);
+          EXPECT_NEAR(d.beta, beta, 1e-9 * (1 + u0.norm() + d.beta)) << where;
+          ++closed_form;
         }
         stepper.finish();
         ASSERT_EQ(e.status(), Episode::OK) << e.reason();
@@ -151,6 +171,7 @@ TEST_F(Nullspace, KeepsItsBaseMethodsConstraintsOnEveryFeasibleFrame) {
                   bounded ? " bounded" : "", frames, feasible, compensated);
       EXPECT_GT(feasible, frames / 2) << b.name;
       EXPECT_GT(compensated, 20) << b.name << ": no compensation at all";
+      if (!bounded) EXPECT_GT(closed_form, 100) << b.name;
     }
 }
 
