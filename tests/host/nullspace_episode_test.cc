@@ -117,8 +117,10 @@ TEST_F(Nullspace, KeepsItsBaseMethodsConstraintsOnEveryFeasibleFrame) {
       int frames = 0, feasible = 0, compensated = 0, closed_form = 0;
       for (const auto& s : scenarios_) {
         Episode e;
-        EpisodeStepper stepper(
-            request(s, "arm4dof", "nullspace", b.nullspace_params), &e);
+        // The stepper keeps a reference to its request: it must outlive it.
+        const EpisodeRequest req =
+            request(s, "arm4dof", "nullspace", b.nullspace_params);
+        EpisodeStepper stepper(req, &e);
         while (!stepper.done()) {
           stepper.step();
           const auto c = stepper.last_control();
@@ -180,13 +182,15 @@ TEST_F(Nullspace, OnScaraItIsItsBaseMethodBitForBit) {
     for (const auto& s : scenarios_) {
       Episode base, ns;
       {
-        EpisodeStepper stepper(request(s, "scara", b.name, b.params), &base);
+        const EpisodeRequest req = request(s, "scara", b.name, b.params);
+        EpisodeStepper stepper(req, &base);
         while (!stepper.done()) stepper.step();
         stepper.finish();
       }
       {
-        EpisodeStepper stepper(
-            request(s, "scara", "nullspace", b.nullspace_params), &ns);
+        const EpisodeRequest req =
+            request(s, "scara", "nullspace", b.nullspace_params);
+        EpisodeStepper stepper(req, &ns);
         while (!stepper.done()) {
           stepper.step();
           ASSERT_EQ(stepper.last_control().input->metric, nullptr);
