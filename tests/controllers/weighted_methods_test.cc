@@ -408,6 +408,32 @@ TEST(controllers_weighted, ADiagonalMetricBeyondItsWeightsIsAnError) {
       << r.message;
 }
 
+// The engine reads a model's metric as its symmetric part: a metric plus an
+// antisymmetric matrix gives the same control (up to rounding of the sum).
+TEST(controllers_weighted, AModelMetricIsReadAsItsSymmetricPart) {
+  Rng rng(47);
+  const auto* ssa = controller_table<controllers::Ssa>();
+  int intervened = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    ControlInputStorage s(8, 4);
+    randomise_dynamics(rng, s);
+    add_random_pair(rng, s, 0.5, 3.0);
+    const Eigen::MatrixXd sym = random_spd(rng, 4, 2);
+    const Eigen::MatrixXd skew = rng.normal_matrix(4, 4);
+    s.metric = sym;
+    const ControlResult a =
+        run_controller(ssa, {{"metric", 2}, {"d_min", 3}}, s);
+    s.metric = sym + (skew - skew.transpose());
+    const ControlResult b =
+        run_controller(ssa, {{"metric", 2}, {"d_min", 3}}, s);
+    ASSERT_EQ(a.status, BIS_STATUS_OK);
+    ASSERT_EQ(b.status, BIS_STATUS_OK);
+    EXPECT_LE((a.u - b.u).norm(), 1e-9 * (1 + a.u.norm())) << trial;
+    intervened += a.intervened;
+  }
+  EXPECT_GT(intervened, 50);
+}
+
 TEST(controllers_weighted, AModelMetricThatIsNotFiniteIsAnError) {
   ControlInputStorage s(8, 4);
   Rng rng(45);

@@ -119,7 +119,8 @@ inline bool metric_of(const ProjectionSettings& settings,
                     "the model's control metric is not finite");
       // Symmetrise (the model's matrix may differ from its transpose by
       // rounding) and regularise relative to its scale, so eps is unitless.
-      *q = 0.5 * (*q + q->transpose());
+      // (eval: q's transpose must not be read while q is being written.)
+      *q = (0.5 * (*q + q->transpose())).eval();
       const double scale = q->diagonal().cwiseAbs().maxCoeff();
       q->diagonal().array() += settings.metric_eps * (scale > 0 ? scale : 1.0);
       return true;
