@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(bis VERSION 0.1.0 DESCRIPTION "Benchmark platform for safe control"
+project(bis VERSION 1.0.0 DESCRIPTION "Benchmark platform for safe control"
         LANGUAGES C CXX)
 
 option(BIS_BUILD_TESTS "Build the test suite" ON)

@@ -42,6 +42,7 @@ add_library(bis_host STATIC
   results/fingerprint.cc
   results/provenance.cc
   results/result_merge.cc
+  results/result_format.cc
   run/journal.cc
   run/run_plan.cc
   run/shard.cc

@@ -8,6 +8,7 @@
 #include "command.h"
 #include "diff/result_diff.h"
 #include "io/proto_io.h"
+#include "results/result_format.h"
 
 DEFINE_double(rtol, 0,
               "Relative tolerance; numbers differ when |a-b| > atol + "
@@ -52,8 +53,8 @@ int run_diff(const std::vector<std::string>& args) {
     // Options first, so a misspelt metric is reported before files are read.
     host::check_metric_names(options.metrics);
     bis::v1::ResultFile a, b;
-    host::read_proto(args[0], &a);
-    host::read_proto(args[1], &b);
+    host::read_result(args[0], &a);
+    host::read_result(args[1], &b);
     const auto report = host::diff_results(a, b, options);
     for (const auto& d : report.differences)
       std::printf("%s\n", d.text.c_str());

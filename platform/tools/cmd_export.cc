@@ -8,6 +8,7 @@
 #include "export/result_table.h"
 #include "export/table_format.h"
 #include "io/proto_io.h"
+#include "results/result_format.h"
 
 DECLARE_string(format);
 DECLARE_string(out);
@@ -46,7 +47,7 @@ int run_export(const std::vector<std::string>& args) {
   }
   try {
     bis::v1::ResultFile result;
-    host::read_proto(args[0], &result);
+    host::read_result(args[0], &result);
     host::Table table;
     try {
       if (FLAGS_table == "episodes") {

@@ -8,6 +8,7 @@
 #include "analysis/track_analysis.h"
 #include "command.h"
 #include "io/proto_io.h"
+#include "results/result_format.h"
 
 DECLARE_string(format);
 
@@ -146,7 +147,7 @@ int run_frontier(const std::vector<std::string>& args) {
   }
   try {
     bis::v1::ResultFile r;
-    host::read_proto(args[0], &r);
+    host::read_result(args[0], &r);
     if (format == "json") {
       print_json(r, host::analyze_track(r, "", false));
     } else {

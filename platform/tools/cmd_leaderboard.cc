@@ -14,6 +14,7 @@
 #include "analysis/track_report.h"
 #include "command.h"
 #include "io/proto_io.h"
+#include "results/result_format.h"
 #include "results/result_merge.h"
 
 DECLARE_string(plugins);
@@ -110,7 +111,7 @@ void store_result(const bis::v1::ResultFile& result, const fs::path& path) {
   bis::v1::ResultFile old;
   bool ours = FLAGS_force;
   try {
-    host::read_proto(path, &old);
+    host::read_result(path, &old);
     ours = ours ||
            old.provenance().command().find(" leaderboard") != std::string::npos;
   } catch (const std::exception&) {
@@ -223,7 +224,7 @@ void join_contender(const std::string& file, const Outputs& out, int jobs,
 // scenarios, replications and options it shares.
 void join_result(const std::string& file, std::vector<Track>* tracks) {
   bis::v1::ResultFile extra;
-  host::read_proto(file, &extra);
+  host::read_result(file, &extra);
   for (auto& t : *tracks) {
     if (!host::incompatibility(t.result, extra).empty()) continue;
     host::append_configurations(&t.result, extra, file);

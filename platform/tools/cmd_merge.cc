@@ -6,6 +6,7 @@
 
 #include "command.h"
 #include "io/proto_io.h"
+#include "results/result_format.h"
 #include "run/shard.h"
 #include "summary.h"
 
@@ -30,7 +31,7 @@ int run_merge(const std::vector<std::string>& args) {
     shards.reserve(args.size());
     for (const auto& path : args) {
       shards.emplace_back(path, bis::v1::ResultFile());
-      host::read_proto(path, &shards.back().second);
+      host::read_result(path, &shards.back().second);
     }
     bis::v1::ResultFile merged = host::merge_shards(shards);
     merged.mutable_provenance()->set_command(command_line());

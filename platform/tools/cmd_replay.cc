@@ -7,6 +7,7 @@
 
 #include "command.h"
 #include "io/proto_io.h"
+#include "results/result_format.h"
 #include "loader/plugin_registry.h"
 #include "report/replay_page.h"
 #include "report/report_data.h"
@@ -79,7 +80,7 @@ int run_replay(const std::vector<std::string>& args) {
   }
   try {
     bis::v1::ResultFile result;
-    host::read_proto(args[0], &result);
+    host::read_result(args[0], &result);
     const bis::v1::Episode& stored = select_episode(result);
     const int c = static_cast<int>(stored.configuration());
     if (c >= result.configurations_size())

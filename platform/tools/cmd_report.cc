@@ -8,6 +8,7 @@
 #include "bis/experiment.pb.h"
 #include "command.h"
 #include "io/proto_io.h"
+#include "results/result_format.h"
 #include "loader/plugin_registry.h"
 #include "report/report_data.h"
 #include "report/report_page.h"
@@ -81,7 +82,7 @@ int run_report(const std::vector<std::string>& args) {
   }
   try {
     bis::v1::ResultFile result;
-    host::read_proto(args[0], &result);
+    host::read_result(args[0], &result);
     host::ReportSelection selection;
     selection.robot = FLAGS_trace_robot;
     selection.methods = split_list(FLAGS_trace_methods);

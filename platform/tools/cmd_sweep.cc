@@ -12,6 +12,7 @@
 #include "execution.h"
 #include "experiment/experiment_plan.h"
 #include "io/proto_io.h"
+#include "results/result_format.h"
 #include "results/fingerprint.h"
 #include "results/provenance.h"
 #include "run/journal.h"
@@ -248,7 +249,7 @@ bis::v1::ResultFile sweep_experiment(const std::string& experiment,
   if (!reusable.empty() && std::filesystem::exists(reusable)) {
     bis::v1::ResultFile old;
     try {
-      host::read_proto(reusable, &old);
+      host::read_result(reusable, &old);
     } catch (const std::exception&) {
       old.Clear();  // unreadable: run again
     }

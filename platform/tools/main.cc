@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "command.h"
+#include "results/provenance.h"
 #include "run/worker_pool.h"
 
 namespace bis::tools {
@@ -20,7 +21,9 @@ std::string g_command_line;
 void print_overview() {
   std::printf(
       "bis: the benchmark platform for energy-function-based safe control\n\n"
-      "usage: bis <command> [flags]   (bis <command> --help for its flags)\n\n"
+      "usage: bis <command> [flags]   (bis <command> --help for its flags)\n"
+      "       bis --version           (package, plugin ABI and result "
+      "format)\n\n"
       "commands:\n");
   for (const auto& c : commands())
     std::printf("  %-12s %s\n", c.name, c.summary);
@@ -100,6 +103,10 @@ int main(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) {
     if (i) g_command_line += " ";
     g_command_line += argv[i];
+  }
+  if (argc == 2 && !std::strcmp(argv[1], "--version")) {
+    std::fputs(bis::host::version_report().c_str(), stdout);
+    return kExitOk;
   }
   if (argc < 2 || !std::strcmp(argv[1], "--help") ||
       !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {

@@ -53,6 +53,8 @@ foreach(t diff export)
                              BIS_BINARY="$<TARGET_FILE:bis>")
   add_dependencies(host_${t}_test bis)
 endforeach()
+# The result format: a committed format-1 file read by diff, export, report.
+bis_add_host_test(host_result_format_test SOURCES result_format_test.cc)
 bis_add_host_test(host_sweep_test SOURCES sweep_test.cc)
 # Sweeps across processes: shards and merge; mpirun in a BIS_WITH_MPI build
 # (ctest -L distributed).

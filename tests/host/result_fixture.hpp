@@ -7,6 +7,7 @@
 #include <string>
 
 #include "bis/result.pb.h"
+#include "results/result_format.h"
 #include "run/run_plan.h"
 
 namespace bis::test {
@@ -22,7 +23,8 @@ inline void add_param(
 
 inline bis::v1::ResultFile small_result() {
   bis::v1::ResultFile r;
-  r.set_schema_version(1);
+  r.set_schema_version(host::kResultFormatVersion);
+  r.set_replications(1);
   r.set_experiment("fixture");
   for (const char* s : {"s000", "s001", "s002"}) r.add_scenarios(s);
   auto* ssa = r.add_configurations();

@@ -6,11 +6,25 @@
 #include <chrono>
 #include <ctime>
 
+#include "bis/plugin_abi.h"
 #include "build_info.h"
+#include "results/result_format.h"
 
 namespace bis::host {
 
 std::string platform_version() { return BIS_VERSION; }
+
+std::string version_report() {
+  const std::string abi =
+      std::to_string(BIS_ABI_MAJOR) + "." + std::to_string(BIS_ABI_MINOR);
+  return std::string("bis ") + BIS_VERSION + " (commit " + BIS_GIT_COMMIT +
+         ", " + BIS_BUILD_TYPE + ", " + BIS_COMPILER + ")\n" + "plugin ABI " +
+         abi + " (loads plugins built for ABI " +
+         std::to_string(BIS_ABI_MAJOR) + ".x)\n" + "result format " +
+         std::to_string(kResultFormatVersion) + " (reads formats " +
+         std::to_string(kOldestResultFormatVersion) + " to " +
+         std::to_string(kResultFormatVersion) + ")\n";
+}
 
 void fill_provenance(bis::v1::Provenance* out,
                      const std::vector<const Plugin*>& plugins, int jobs,

@@ -11,8 +11,13 @@
 
 namespace bis::host {
 
-/// The platform's version string, e.g. "0.1.0".
+/// The platform's version string, e.g. "1.0.0".
 std::string platform_version();
+
+/// What `bis --version` prints: the package version (with the commit,
+/// build type and compiler), the plugin ABI it speaks and the result format
+/// it writes and reads, one per line (docs/versioning.md).
+std::string version_report();
 
 /// Fills the provenance block: build facts, the given plugins (name,
 /// version, kind, library path and content hash), host, start time, jobs

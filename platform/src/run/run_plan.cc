@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "results/result_format.h"
 #include "run/worker_pool.h"
 #include "sim/random_stream.h"
 
@@ -114,7 +115,7 @@ void set_options(RunPlan* plan, const bis::v1::Options& options) {
 
 bis::v1::ResultFile result_skeleton(const RunPlan& plan) {
   bis::v1::ResultFile result;
-  result.set_schema_version(1);
+  result.set_schema_version(kResultFormatVersion);
   result.set_experiment(plan.experiment);
   result.set_replications(static_cast<uint32_t>(plan.replications));
   *result.mutable_options() = plan.options_message;

@@ -1,0 +1,36 @@
+// The result format's version (ResultFile.schema_version): what this build
+// writes, what it reads, and how an older file is brought to the current
+// format when it is read. docs/versioning.md states the policy.
+#ifndef BIS_HOST_RESULTS_RESULT_FORMAT_H_
+#define BIS_HOST_RESULTS_RESULT_FORMAT_H_
+
+#include <cstdint>
+#include <filesystem>
+
+#include "bis/result.pb.h"
+
+namespace bis::host {
+
+/// The format this build writes. 2: replications (episodes ordered by
+/// configuration, scenario, replication) and common noise streams by default.
+inline constexpr uint32_t kResultFormatVersion = 2;
+/// The oldest format this build reads. 1: one episode per (configuration,
+/// scenario), each configuration with its own noise stream.
+inline constexpr uint32_t kOldestResultFormatVersion = 1;
+
+/// Brings a result of an older format to the current one in memory, so that
+/// every reader sees one format: a format-1 file without replications gets
+/// `replications: 1` and, where its options leave the noise streams
+/// unspecified, PER_CONFIGURATION (how format-1 files were seeded). Files
+/// that say 1 but carry replications were written by builds that had them
+/// already and only get their version raised. Throws FileError (naming
+/// `name` and the field) for a version outside the readable range.
+void upgrade_result(bis::v1::ResultFile* result, const std::string& name);
+
+/// Reads a result file (binary or text, by extension) and upgrades it.
+void read_result(const std::filesystem::path& path,
+                 bis::v1::ResultFile* result);
+
+}  // namespace bis::host
+
+#endif  // BIS_HOST_RESULTS_RESULT_FORMAT_H_
