@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   clang-format
+  doxygen
   clang libclang-rt-14-dev
   libeigen3-dev
   libboost-dev libboost-filesystem-dev

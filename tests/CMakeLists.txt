@@ -30,6 +30,16 @@ add_test(NAME format.clang_format
           -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${PROJECT_SOURCE_DIR}/cmake/CheckFormat.cmake)
 
+# The SDK's API reference builds without a single Doxygen warning (every
+# public entity documented, no broken reference). Once per configuration:
+# not repeated in a sanitizer build.
+if(NOT BIS_SANITIZE)
+  find_program(BIS_DOXYGEN doxygen REQUIRED)
+  add_test(NAME docs.doxygen
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/docs.sh ${CMAKE_BINARY_DIR}/docs)
+  set_tests_properties(docs.doxygen PROPERTIES LABELS docs TIMEOUT 300)
+endif()
+
 # Fuzzing: fuzz/run_fuzz.sh builds the libFuzzer target in its own clang
 # configuration and runs a bounded number of inputs (ctest -L fuzz). Not in
 # a BIS_SANITIZE build: the fuzzer is sanitized already, and clang's static

@@ -1,6 +1,7 @@
 // cautious_ssa: the safe set algorithm with a safety margin that grows with
 // the robot's approach speed -- a complete third-party controller in one
 // file, using the SDK's energy functions and exact projection.
+#include <algorithm>
 #include <bis/energy.hpp>
 #include <bis/plugin.hpp>
 #include <bis/qp.hpp>

@@ -1,27 +1,33 @@
-// Energy functions of one robot-obstacle pair and their Lie derivatives.
-//
-// Two energies are provided, both "safe when <= 0":
-//   - the Liu-Tomizuka safety index  phi = d_min^2 - d^2 - k d_dot,
-//   - the zeroing barrier (used as an energy)  h = d_min - d - t d_dot,
-// where d = |p|, d_dot = p . v_rel / d, p = c_r - c_o, v_rel = c_r_dot -
-// c_o_dot. Both have the form E = c - A(d) - w d_dot with A(d) = d^2 or d, so
-// one kernel computes them:
-//   dE/dc_r     = -A'(d) p / d - w (v_rel / d - (p . v_rel) p / d^3)
-//   dE/dc_r_dot = -w p / d
-//   dE/dc_o = -dE/dc_r,  dE/dc_o_dot = -dE/dc_r_dot.
-// Through the pair's Jacobian J = d[c_r; c_r_dot]/dx (6 x n_x):
-//   grad_x = J^T grad_c,   L_g E = grad_x^T g  (n_u),
-//   L_f E  = grad_x . f + obstacle term,
-//   obstacle term = dE/dc_o . c_o_dot + dE/dc_o_dot . c_o_ddot,
-// so that dE/dt = L_f E + L_g E u along x_dot = f + g u while the obstacle
-// moves with the pair's velocity and acceleration.
-//
-// d and d_dot are recomputed from the pair's points and velocities (the
-// pair's distance fields are not read) so that value and gradient always
-// agree. At d == 0 the direction p / d is undefined: the terms that carry it
-// are taken as zero (the value stays exact).
-//
-// Everything is fixed-capacity (bis::VecN): no heap allocation.
+/// \file
+/// Energy functions of one robot-obstacle pair and their Lie derivatives.
+///
+/// Two energies are provided, both "safe when <= 0":
+///   - the Liu-Tomizuka safety index  phi = d_min^2 - d^2 - k d_dot,
+///   - the zeroing barrier (used as an energy)  h = d_min - d - t d_dot,
+///
+/// where d = |p|, d_dot = p . v_rel / d, p = c_r - c_o, v_rel = c_r_dot -
+/// c_o_dot. Both have the form E = c - A(d) - w d_dot with A(d) = d^2 or d,
+/// so one kernel computes them:
+/// \code{.unparsed}
+///   dE/dc_r     = -A'(d) p / d - w (v_rel / d - (p . v_rel) p / d^3)
+///   dE/dc_r_dot = -w p / d
+///   dE/dc_o = -dE/dc_r,  dE/dc_o_dot = -dE/dc_r_dot.
+/// \endcode
+/// Through the pair's Jacobian J = d[c_r; c_r_dot]/dx (6 x n_x):
+/// \code{.unparsed}
+///   grad_x = J^T grad_c,   L_g E = grad_x^T g  (n_u),
+///   L_f E  = grad_x . f + obstacle term,
+///   obstacle term = dE/dc_o . c_o_dot + dE/dc_o_dot . c_o_ddot,
+/// \endcode
+/// so that dE/dt = L_f E + L_g E u along x_dot = f + g u while the obstacle
+/// moves with the pair's velocity and acceleration.
+///
+/// d and d_dot are recomputed from the pair's points and velocities (the
+/// pair's distance fields are not read) so that value and gradient always
+/// agree. At d == 0 the direction p / d is undefined: the terms that carry it
+/// are taken as zero (the value stays exact).
+///
+/// Everything is fixed-capacity (bis::VecN): no heap allocation.
 #ifndef BIS_ENERGY_HPP_
 #define BIS_ENERGY_HPP_
 
@@ -33,9 +39,9 @@ namespace bis {
 
 /// One energy function evaluated at one pair.
 struct EnergyTerms {
-  double value = 0;  ///< phi (or h)
-  double distance = 0;
-  double distance_rate = 0;
+  double value = 0;                    ///< phi (or h)
+  double distance = 0;                 ///< d = |c_r - c_o| (m)
+  double distance_rate = 0;            ///< d_dot (m/s; 0 when d = 0)
   Eigen::Matrix<double, 6, 1> grad_c;  ///< dE/d[c_r; c_r_dot]
   VecN grad_x;                         ///< J^T grad_c (n_x)
   double obstacle_term = 0;  ///< dE/dc_o . c_o_dot + dE/dc_o_dot . c_o_ddot
@@ -48,7 +54,10 @@ struct EnergyTerms {
 };
 
 /// Which energy a controller uses.
-enum class EnergyKind { kSafetyIndex, kZeroingBarrier };
+enum class EnergyKind {
+  kSafetyIndex,    ///< phi = d_min^2 - d^2 - k d_dot (safety_index)
+  kZeroingBarrier  ///< h = d_min - d - t d_dot (zeroing_barrier)
+};
 
 namespace detail {
 
@@ -93,7 +102,9 @@ EnergyTerms energy_kernel(const bis_obstacle_pair& pair, double constant,
 
 /// The Liu-Tomizuka safety index phi = d_min^2 - d^2 - k d_dot of one pair,
 /// with its gradients and Lie derivatives for x_dot = f + g u (f: n_x, g:
-/// n_x x n_u; the pair's jacobian must be 6 x n_x).
+/// n_x x n_u; the pair's jacobian must be 6 x n_x). Throws Error
+/// (BIS_STATUS_INVALID_ARGUMENT) unless 1 <= n_x, n_u <= kMaxDim and g has
+/// n_x rows.
 inline EnergyTerms safety_index(const bis_obstacle_pair& pair, double d_min,
                                 double k,
                                 const Eigen::Ref<const Eigen::VectorXd>& f,
@@ -104,7 +115,8 @@ inline EnergyTerms safety_index(const bis_obstacle_pair& pair, double d_min,
 }
 
 /// The zeroing barrier h = d_min - d - t d_dot of one pair (as an energy:
-/// safe when <= 0), with its gradients and Lie derivatives.
+/// safe when <= 0), with its gradients and Lie derivatives; arguments and
+/// errors as for safety_index.
 inline EnergyTerms zeroing_barrier(const bis_obstacle_pair& pair, double d_min,
                                    double t,
                                    const Eigen::Ref<const Eigen::VectorXd>& f,

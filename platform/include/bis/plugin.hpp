@@ -1,25 +1,28 @@
-// Header-only C++ wrapper over the plugin ABI (plugin_abi.h).
-//
-// A plugin author writes a plain class and exports it with one macro:
-//
-//   class MyController {
-//    public:
-//     static constexpr const char* kName = "my_controller";
-//     static constexpr const char* kVersion = "1.0.0";
-//     static constexpr const char* kSummary = "What it does, in one line.";
-//     static constexpr bis_param_decl kParams[] = {
-//         bis::real_param("gain", 1.0, 0.0, 100.0, "Correction gain."),
-//     };
-//     explicit MyController(const bis::Params& params);
-//     void compute_control(const bis::ControlInput& in, bis::ControlOutput&
-//     out);
-//   };
-//   BIS_PLUGIN_LIBRARY(bis::controller_plugin<MyController>())
-//
-// Robot models and agent policies follow the same pattern (see robot_plugin
-// and agent_plugin below for the methods they must have). The adapters turn
-// every exception into a status and message, so nothing throws across the
-// boundary; throw bis::Error to choose the status yourself.
+/// \file
+/// Header-only C++ wrapper over the plugin ABI (plugin_abi.h).
+///
+/// A plugin author writes a plain class and exports it with one macro:
+/// \code
+/// class MyController {
+///  public:
+///   static constexpr const char* kName = "my_controller";
+///   static constexpr const char* kVersion = "1.0.0";
+///   static constexpr const char* kSummary = "What it does, in one line.";
+///   static constexpr bis_param_decl kParams[] = {
+///       bis::real_param("gain", 1.0, 0.0, 100.0, "Correction gain."),
+///   };
+///   explicit MyController(const bis::Params& params);
+///   void compute_control(const bis::ControlInput& in,
+///                        bis::ControlOutput& out);
+/// };
+/// BIS_PLUGIN_LIBRARY(bis::controller_plugin<MyController>())
+/// \endcode
+///
+/// Robot models and agent policies follow the same pattern (see
+/// bis::robot_plugin() and bis::agent_plugin() for the methods they must
+/// have). The adapters turn every exception into a status and message, so
+/// nothing throws across the boundary; throw bis::Error to choose the status
+/// yourself.
 #ifndef BIS_PLUGIN_HPP_
 #define BIS_PLUGIN_HPP_
 
@@ -37,24 +40,33 @@
 
 #include "bis/plugin_abi.h"
 
+/// The bis SDK: the C++ helpers for writing plugins (plugin.hpp), energy
+/// functions (energy.hpp), projection QPs (qp.hpp) and the unified
+/// framework (unified.hpp).
 namespace bis {
 
 /// Largest state or control dimension the C++ helpers hold on the stack.
+/// controller_plugin refuses an input with n_x or n_u beyond it.
 inline constexpr int kMaxDim = 16;
 
+/// A point or vector in the workspace (z = 0 for planar models).
 using Vec3 = Eigen::Vector3d;
 /// Dynamic-size vector with fixed capacity: no heap allocation per frame.
 using VecN = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDim, 1>;
 /// A 6 x n_x Jacobian of [c_r; c_r_dot] with fixed capacity.
 using Jacobian6 = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxDim>;
+/// Read-only view of a vector the host owns (no copy).
 using ConstVecMap = Eigen::Map<const Eigen::VectorXd>;
+/// Read-only view of a column-major matrix the host owns (no copy).
 using ConstMatMap = Eigen::Map<const Eigen::MatrixXd>;
 
 /// An error with a chosen status; the adapters report it across the ABI.
 class Error : public std::runtime_error {
  public:
+  /// An error reported as `status` (a BIS_STATUS_* code) with message what.
   Error(bis_status status, const std::string& what)
       : std::runtime_error(what), status_(status) {}
+  /// The status the adapters return for this error.
   bis_status status() const { return status_; }
 
  private:
@@ -87,6 +99,7 @@ constexpr bis_param_decl bool_param(const char* name, bool default_value,
           doc};
 }
 /// Declares a choice among '|'-separated names; the value is the index.
+/// choice_count is the number of names: the range is 0 to choice_count - 1.
 constexpr bis_param_decl choice_param(const char* name, int default_index,
                                       int choice_count, const char* choices,
                                       const char* doc) {
@@ -100,9 +113,14 @@ constexpr bis_param_decl choice_param(const char* name, int default_index,
 }
 
 /// The parameters of one instance: declared defaults overridden by the
-/// values given to create(). Looking up an undeclared name throws.
+/// values given to create(). Looking up an undeclared name throws. The
+/// wrapper hands it to T's constructor only: keep the values, not the
+/// object.
 class Params {
  public:
+  /// The wrapper builds it from T::kParams and the values given to create().
+  /// Throws Error: BIS_STATUS_INVALID_ARGUMENT for a value without a name or
+  /// with an undeclared one, BIS_STATUS_INTERNAL beyond 64 declarations.
   Params(const bis_param_decl* decls, uint32_t decl_count,
          const bis_param_value* values, uint32_t value_count)
       : decls_(decls), count_(decl_count) {
@@ -142,30 +160,40 @@ class Params {
   double values_[kMaxParams];
 };
 
-/// One obstacle pair seen from C++.
+/// One obstacle pair seen from C++: views of a bis_obstacle_pair's fields
+/// (see there for their meaning), valid while the pair is.
 struct ObstaclePair {
-  const bis_obstacle_pair* raw;
+  const bis_obstacle_pair* raw;  ///< the host's pair, for the other fields
+  /// d = |c_r - c_o| (m).
   double distance() const { return raw->distance; }
+  /// d_dot (m/s).
   double distance_rate() const { return raw->distance_rate; }
+  /// c_r, the robot's closest point (world, m).
   Eigen::Map<const Vec3> robot_point() const {
     return Eigen::Map<const Vec3>(raw->robot_point);
   }
+  /// c_r_dot (m/s).
   Eigen::Map<const Vec3> robot_point_velocity() const {
     return Eigen::Map<const Vec3>(raw->robot_point_velocity);
   }
+  /// c_o, the obstacle's closest point (world, m).
   Eigen::Map<const Vec3> obstacle_point() const {
     return Eigen::Map<const Vec3>(raw->obstacle_point);
   }
+  /// c_o_dot (m/s).
   Eigen::Map<const Vec3> obstacle_point_velocity() const {
     return Eigen::Map<const Vec3>(raw->obstacle_point_velocity);
   }
+  /// c_o_ddot as estimated (m/s^2; 0 when unknown).
   Eigen::Map<const Vec3> obstacle_point_acceleration() const {
     return Eigen::Map<const Vec3>(raw->obstacle_point_acceleration);
   }
 };
 
-/// The controller's input seen from C++ (maps over the host's buffers).
+/// The controller's input seen from C++ (maps over the host's buffers,
+/// valid during compute_control). See bis_control_input for the fields.
 struct ControlInput {
+  /// Maps over in's buffers; the wrapper makes it.
   explicit ControlInput(const bis_control_input& in)
       : raw(&in),
         x(in.x, in.state_dim),
@@ -174,16 +202,31 @@ struct ControlInput {
         g(in.g, in.state_dim, in.control_dim),
         u_min(in.u_min, in.control_dim),
         u_max(in.u_max, in.control_dim) {}
-  const bis_control_input* raw;
+  const bis_control_input* raw;  ///< the host's input
+  /// \var x
+  /// The estimated robot state, n_x.
+  /// \var u0
+  /// The reference control, n_u.
+  /// \var f
+  /// f(x), n_x.
   ConstVecMap x, u0, f;
-  ConstMatMap g;
+  ConstMatMap g;  ///< g(x), n_x x n_u
+  /// \var u_min
+  /// Lower control limits, n_u (-inf where none).
+  /// \var u_max
+  /// Upper control limits, n_u (+inf where none).
   ConstVecMap u_min, u_max;
+  /// Frame period (s).
   double dt() const { return raw->dt; }
+  /// n_x.
   int state_dim() const { return static_cast<int>(raw->state_dim); }
+  /// n_u.
   int control_dim() const { return static_cast<int>(raw->control_dim); }
+  /// Number of pairs, at least 1: one per human or obstacle.
   int pair_count() const { return static_cast<int>(raw->pair_count); }
+  /// Pair i, 0 <= i < pair_count(); pair 0 is the nearest.
   ObstaclePair pair(int i) const { return ObstaclePair{&raw->pairs[i]}; }
-  /// The 6 x n_x Jacobian of pair i.
+  /// The 6 x n_x Jacobian d[c_r; c_r_dot]/dx of pair i.
   ConstMatMap jacobian(int i) const {
     return ConstMatMap(raw->pairs[i].jacobian, 6, raw->state_dim);
   }
@@ -200,12 +243,19 @@ struct ControlInput {
 };
 
 /// The controller's output seen from C++. u starts as u0.
+///
+/// Before compute_control the wrapper also sets lg_phi and every diagnostic
+/// of raw to 0 (solver_status BIS_SOLVER_NOT_RUN), so a controller writes
+/// only what it changes; the scalars (phi, lf_phi, slack, critical_pair,
+/// ...) are written through raw. See bis_control_output for their meaning.
 struct ControlOutput {
+  /// Maps over out's u and lg_phi (control_dim entries); the wrapper makes
+  /// it.
   explicit ControlOutput(bis_control_output& out, int control_dim)
       : raw(&out), u(out.u, control_dim), lg_phi(out.lg_phi, control_dim) {}
-  bis_control_output* raw;
-  Eigen::Map<Eigen::VectorXd> u;
-  Eigen::Map<Eigen::VectorXd> lg_phi;
+  bis_control_output* raw;             ///< the host's output, for the scalars
+  Eigen::Map<Eigen::VectorXd> u;       ///< the control, n_u
+  Eigen::Map<Eigen::VectorXd> lg_phi;  ///< L_g phi at the critical pair, n_u
 };
 
 namespace detail {
@@ -441,25 +491,40 @@ struct AgentAdapter {
 
 }  // namespace detail
 
-/// The ABI table of a robot model class T. T must declare kName, kVersion,
-/// kSummary, kParams, kStateDim, kControlDim, a constructor from Params and:
-///   int workspace_dim() const; int body_count() const;
-/// and optionally `static constexpr uint64_t kAngularStates` (bit i: state
-/// component i is an angle in (-pi, pi]), plus:
-///   void bodies(bis_body*) const; State initial_state() const;
-///   void limits(State&, State&, Control&, Control&) const;
-///   void dynamics(const State&, State& f, InputMatrix& g) const;
-///   void dynamics_jacobian(const State&, const Control&, StateMatrix&) const;
-///   void project_state(State&) const;
-///   void body_poses(const State&, bis_segment*) const;
-///   void point_jacobian(const State&, int body, const Vec3& point,
-///                       Vec3& velocity, PointJacobian&) const;
-///   void end_effector(const State&, Vec3& position, Vec3& velocity) const;
-///   Control reference_control(const State&, const Vec3& goal_position,
-///                             const Vec3& goal_velocity) const;
-/// and optionally (ABI 1.1) the control metric it declares, n_u x n_u
-/// symmetric positive semi-definite (see plugin_abi.h):
-///   void control_metric(const State&, Eigen::Matrix<double, NU, NU>&) const;
+/// The ABI table of a robot model class T.
+///
+/// T must declare kName, kVersion, kSummary and kParams (as for
+/// controller_plugin), `static constexpr int` kStateDim and kControlDim (n_x
+/// and n_u), a constructor from Params and the members below, which back the
+/// bis_robot_plugin functions of the same names (workspace_dim and
+/// body_count fill describe). State, Control, InputMatrix, StateMatrix and
+/// PointJacobian stand for the fixed-size Eigen matrices of n_x x 1,
+/// n_u x 1, n_x x n_u, n_x x n_x and 6 x n_x:
+/// \code
+/// int workspace_dim() const;  // 2 or 3
+/// int body_count() const;
+/// void bodies(bis_body*) const;
+/// State initial_state() const;
+/// void limits(State& x_min, State& x_max, Control& u_min,
+///             Control& u_max) const;
+/// void dynamics(const State&, State& f, InputMatrix& g) const;
+/// void dynamics_jacobian(const State&, const Control&, StateMatrix&) const;
+/// void project_state(State&) const;
+/// void body_poses(const State&, bis_segment*) const;
+/// void point_jacobian(const State&, int body, const Vec3& point,
+///                     Vec3& velocity, PointJacobian&) const;
+/// void end_effector(const State&, Vec3& position, Vec3& velocity) const;
+/// Control reference_control(const State&, const Vec3& goal_position,
+///                           const Vec3& goal_velocity) const;
+/// \endcode
+/// Optionally, `static constexpr uint64_t kAngularStates` (bit i: state
+/// component i is an angle in (-pi, pi]), and (ABI 1.1) the control metric
+/// the model declares, n_u x n_u symmetric positive semi-definite (see
+/// bis_robot_plugin::control_metric); the table exports it only when T has
+/// it:
+/// \code
+/// void control_metric(const State&, Eigen::Matrix<double, NU, NU>&) const;
+/// \endcode
 template <class T>
 const bis_plugin_info* robot_plugin() {
   using A = detail::RobotAdapter<T>;
@@ -491,9 +556,18 @@ const bis_plugin_info* robot_plugin() {
   return &table.info;
 }
 
-/// The ABI table of a controller class T with
-///   void compute_control(const ControlInput&, ControlOutput&);
-/// output.u starts equal to u0 and the diagnostics at zero.
+/// The ABI table of a controller class T.
+///
+/// T declares `static constexpr const char*` kName ([a-z0-9_]+, unique among
+/// loaded plugins), kVersion and kSummary, `static constexpr bis_param_decl
+/// kParams[]` (at least one declaration, at most 64), a constructor from
+/// Params and
+/// \code
+/// void compute_control(const ControlInput&, ControlOutput&);
+/// \endcode
+/// output.u starts equal to u0 and the diagnostics at zero. The wrapper
+/// refuses (BIS_STATUS_INVALID_ARGUMENT) an input without pairs, shorter
+/// than ABI 1.0's, or with n_x or n_u outside 1 to kMaxDim.
 template <class T>
 const bis_plugin_info* controller_plugin() {
   static const bis_controller_plugin table = {
@@ -502,11 +576,17 @@ const bis_plugin_info* controller_plugin() {
   return &table.info;
 }
 
-/// The ABI table of an agent policy class T with
-///   Vec3 act(int dim, const Vec3& position, const Vec3& velocity,
-///            const Vec3& goal_position, const Vec3& goal_velocity,
-///            const Vec3& standard_normals);
-/// (components beyond dim are zero and ignored).
+/// The ABI table of an agent policy class T.
+///
+/// T declares kName, kVersion, kSummary and kParams (as for
+/// controller_plugin), a constructor from Params and
+/// \code
+/// Vec3 act(int dim, const Vec3& position, const Vec3& velocity,
+///          const Vec3& goal_position, const Vec3& goal_velocity,
+///          const Vec3& standard_normals);
+/// \endcode
+/// returning the acceleration (components beyond dim are zero on input and
+/// ignored on output).
 template <class T>
 const bis_plugin_info* agent_plugin() {
   static const bis_agent_plugin table = {
@@ -518,7 +598,9 @@ const bis_plugin_info* agent_plugin() {
 }  // namespace bis
 
 /// Exports the plugins of this library:
-/// BIS_PLUGIN_LIBRARY(bis::robot_plugin<A>(), ...).
+/// `BIS_PLUGIN_LIBRARY(bis::robot_plugin<A>(), bis::controller_plugin<B>())`.
+/// Use it once per library, at global scope: it defines the entry function
+/// bis_plugin_library, whose table lists the given plugins in order.
 #define BIS_PLUGIN_LIBRARY(...)                                                \
   extern "C" BIS_PLUGIN_EXPORT const bis_library* bis_plugin_library(void) {   \
     static const bis_plugin_info* const plugins[] = {__VA_ARGS__};             \

@@ -1,31 +1,34 @@
-// Exact solvers for the projection problems of the optimization-based safe
-// controllers:
-//
-//   minimize |u - u0|^2  subject to  a_i . u <= b_i  (i = 1..m)
-//                        and optionally u_min <= u <= u_max.
-//
-// - project_halfspace: the closed form for m = 1 without bounds.
-// - solve_projection_qp: the Goldfarb-Idnani dual active-set method, exact
-//   in finitely many steps, with or without box bounds; it reports
-//   infeasibility (with a Farkas-type argument: a violated constraint that no
-//   nonnegative combination of the active ones can repair).
-// - solve_weighted_projection_qp: the same problem in the metric of a
-//   symmetric positive definite Q, minimize (u - u0)^T Q (u - u0): the same
-//   dual method started from J = L^{-T} (Q = L L^T) instead of the identity,
-//   which is Goldfarb and Idnani's general form; the box stays a box.
-// - kkt_residuals: the four KKT residuals of a solution and its multipliers,
-//   so that tests and users can certify any result independently (with Q
-//   for the weighted problem).
-//
-// Why hand-written: Debian 12 packages no C/C++ QP solver of this kind
-// (`apt-cache search quadprog` finds only the R package, qpOASES is absent),
-// and the problems here are tiny and dense (n_u <= kMaxDim), solved every
-// frame. With the identity Hessian the dual method needs no factorisation of
-// H, its first iterate is u0 itself (so a feasible u0 is returned bit for
-// bit), and all storage is fixed-capacity: no heap allocation per call.
-//
-// Capacity: n_u <= bis::kMaxDim and m <= kMaxQpConstraints general
-// half-spaces, plus up to 2 n_u finite box bounds.
+/// \file
+/// Exact solvers for the projection problems of the optimization-based safe
+/// controllers:
+/// \code{.unparsed}
+///   minimize |u - u0|^2  subject to  a_i . u <= b_i  (i = 1..m)
+///                        and optionally u_min <= u <= u_max.
+/// \endcode
+///
+/// - project_halfspace: the closed form for m = 1 without bounds.
+/// - solve_projection_qp: the Goldfarb-Idnani dual active-set method, exact
+///   in finitely many steps, with or without box bounds; it reports
+///   infeasibility (with a Farkas-type argument: a violated constraint that
+///   no nonnegative combination of the active ones can repair).
+/// - solve_weighted_projection_qp: the same problem in the metric of a
+///   symmetric positive definite Q, minimize (u - u0)^T Q (u - u0): the same
+///   dual method started from J = L^{-T} (Q = L L^T) instead of the
+///   identity, which is Goldfarb and Idnani's general form; the box stays a
+///   box. project_halfspace_weighted is its closed form for m = 1.
+/// - kkt_residuals: the four KKT residuals of a solution and its
+///   multipliers, so that tests and users can certify any result
+///   independently (weighted_kkt_residuals for the weighted problem).
+///
+/// Why hand-written: Debian 12 packages no C/C++ QP solver of this kind
+/// (`apt-cache search quadprog` finds only the R package, qpOASES is absent),
+/// and the problems here are tiny and dense (n_u <= kMaxDim), solved every
+/// frame. With the identity Hessian the dual method needs no factorisation of
+/// H, its first iterate is u0 itself (so a feasible u0 is returned bit for
+/// bit), and all storage is fixed-capacity: no heap allocation per call.
+///
+/// Capacity: n_u <= bis::kMaxDim and m <= kMaxQpConstraints general
+/// half-spaces, plus up to 2 n_u finite box bounds.
 #ifndef BIS_QP_HPP_
 #define BIS_QP_HPP_
 
@@ -51,32 +54,35 @@ using QpVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxQpConstraints, 1>;
 using QpMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0,
                                kMaxQpConstraints, kMaxDim>;
 
+/// The outcome of a projection.
 enum class QpStatus {
   kOptimal,         ///< u is the unique minimiser.
   kInfeasible,      ///< no u satisfies all constraints; u is u0.
   kIterationLimit,  ///< numerical trouble (should not happen); u is the last
                     ///< iterate.
-  kInvalid,         ///< dimensions beyond capacity or inconsistent.
+  kInvalid,         ///< dimensions beyond capacity or inconsistent, or a metric
+                    ///< that is not positive definite; u is u0 or empty.
 };
 
 /// A solution with its Lagrange multipliers (all >= 0 when optimal):
 /// u - u0 + sum_i multipliers_i a_i - lower_multipliers + upper_multipliers
 /// = 0. Box multipliers are 0 (and sized 0) when no bounds were given.
 struct QpSolution {
-  QpStatus status = QpStatus::kInvalid;
-  VecN u;
-  QpVec multipliers;
-  VecN lower_multipliers;
-  VecN upper_multipliers;
-  int active_count = 0;  ///< constraints (general and box) in the final
-                         ///< active set
-  int iterations = 0;
+  QpStatus status = QpStatus::kInvalid;  ///< read it before anything else
+  VecN u;                                ///< the control, n entries
+  QpVec multipliers;       ///< one per general half-space (m entries)
+  VecN lower_multipliers;  ///< one per bound u_min <= u (n entries, or none)
+  VecN upper_multipliers;  ///< one per bound u <= u_max (n entries, or none)
+  int active_count = 0;    ///< constraints (general and box) in the final
+                           ///< active set
+  int iterations = 0;      ///< dual active-set steps (0 for closed forms)
 };
 
-/// Closed form for one half-space a . u <= b:
+/// Projects u0 onto one half-space, in closed form. For a . u <= b:
 /// u = u0 - max(0, a . u0 - b) / |a|^2 a, multiplier max(0, a . u0 - b)/|a|^2.
 /// With a == 0 the constraint reads 0 <= b: u0 when b >= 0, else infeasible.
-/// kInvalid (u empty) when u0 has more than kMaxDim entries or a another size.
+/// kInvalid (u empty) when u0 is empty or has more than kMaxDim entries, or
+/// a has another size.
 inline QpSolution project_halfspace(const Eigen::Ref<const Eigen::VectorXd>& u0,
                                     const Eigen::Ref<const Eigen::VectorXd>& a,
                                     double b) {
@@ -114,8 +120,9 @@ struct GiProblem {
   int count = 0;
 };
 
-// Rotates columns i, j of m so that (x, y) -> (hypot, 0); returns the cosine
-// and sine used.
+// Applies the Givens rotation (c, s) to columns i, j of m (first `rows`
+// rows); the callers choose c and s to map an entry pair (x, y) to
+// (hypot, 0).
 template <class M>
 void rotate_columns(M& m, int i, int j, double c, double s, int rows) {
   for (int r = 0; r < rows; ++r) {
@@ -349,10 +356,12 @@ inline QpSolution solve_gi(const Eigen::Ref<const Eigen::VectorXd>& u0,
 
 }  // namespace detail
 
-/// Solves min |u - u0|^2 s.t. a.row(i) . u <= b_i and, when u_min and u_max
-/// have size n (size 0: no bounds; infinite entries: no bound on that side),
+/// Projects u0 onto half-spaces and an optional box, exactly.
+/// Solves min |u - u0|^2 subject to a.row(i) . u <= b_i (a: m x n with
+/// m <= kMaxQpConstraints, b: m) and, when u_min and u_max have size n (size
+/// 0: no bounds; infinite entries: no bound on that side),
 /// u_min <= u <= u_max. Exact up to rounding; reports kInfeasible when the
-/// constraints admit no point.
+/// constraints admit no point and kInvalid when the sizes do not fit.
 inline QpSolution solve_projection_qp(
     const Eigen::Ref<const Eigen::VectorXd>& u0,
     const Eigen::Ref<const Eigen::MatrixXd>& a,
@@ -363,10 +372,11 @@ inline QpSolution solve_projection_qp(
 }
 
 /// Solves min (u - u0)^T q (u - u0) under the constraints of
-/// solve_projection_qp, for q symmetric positive definite (n x n). The
-/// multipliers satisfy q (u - u0) + sum_i multipliers_i a_i
-/// - lower_multipliers + upper_multipliers = 0. kInvalid when q has another
-/// size or its Cholesky factorisation fails (not positive definite).
+/// solve_projection_qp, for q symmetric positive definite (n x n; the
+/// factorisation reads its lower triangle). The multipliers satisfy
+/// q (u - u0) + sum_i multipliers_i a_i - lower_multipliers +
+/// upper_multipliers = 0. kInvalid when q has another size or its Cholesky
+/// factorisation fails (not positive definite).
 inline QpSolution solve_weighted_projection_qp(
     const Eigen::Ref<const Eigen::VectorXd>& u0,
     const Eigen::Ref<const Eigen::MatrixXd>& q,
@@ -397,8 +407,8 @@ inline QpSolution solve_weighted_projection_qp(
   return detail::solve_gi(u0, &l_inv_t, a, b, u_min, u_max);
 }
 
-/// Closed form for one half-space a . u <= b in the metric q (symmetric
-/// positive definite): u = u0 - lambda q^-1 a with
+/// Projects u0 onto one half-space in the metric q, in closed form. For
+/// a . u <= b and q symmetric positive definite: u = u0 - lambda q^-1 a with
 /// lambda = max(0, a . u0 - b) / (a . q^-1 a), the multiplier. a == 0 as in
 /// project_halfspace; kInvalid when the sizes disagree or q is not positive
 /// definite.
@@ -457,13 +467,14 @@ inline QpSolution solve_projection_qp(
   return solve_projection_qp(u0, a, b, none, none);
 }
 
-/// The KKT residuals of (u, multipliers) for the problem above; all are >= 0
-/// and all vanish exactly at the optimum.
+/// The KKT residuals of (u, multipliers) for a projection problem: all
+/// are >= 0 and all vanish exactly at the optimum.
 struct KktResiduals {
   double primal = 0;  ///< max violation of a_i . u <= b_i and of the box
   double dual = 0;    ///< max negative part of any multiplier
   double complementarity = 0;  ///< max |multiplier * constraint slack|
   double stationarity = 0;     ///< inf-norm of the Lagrangian's gradient
+  /// The largest of the four, to compare with one tolerance.
   double max() const {
     return std::max({primal, dual, complementarity, stationarity});
   }
