@@ -104,3 +104,5 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/bisConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/bisConfigVersion.cmake
               cmake/BisPlugin.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bis)
+
+include(cmake/Packaging.cmake)

@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config git
+  dpkg-dev file
   clang-format
   doxygen
   clang libclang-rt-14-dev

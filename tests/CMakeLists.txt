@@ -52,6 +52,22 @@ if(BIS_BUILD_HOST AND BIS_CLANGXX AND NOT BIS_FUZZ AND NOT BIS_SANITIZE)
   set_tests_properties(fuzz.inputs PROPERTIES TIMEOUT 2400 LABELS fuzz)
 endif()
 
+# The Debian package, unpacked, and the CI template for plugin authors run
+# from it (tests/package/). Not in a sanitizer build: they test what is
+# packaged, which is a release build.
+if(BIS_BUILD_HOST AND NOT BIS_SANITIZE)
+  add_test(NAME package.deb
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/package/check_package.sh
+            ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(package.deb PROPERTIES TIMEOUT 900 LABELS package
+                       FIXTURES_SETUP bis_package)
+  add_test(NAME package.ci_template
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/package/check_ci_template.sh
+            ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(package.ci_template PROPERTIES TIMEOUT 600
+                       LABELS package FIXTURES_REQUIRED bis_package)
+endif()
+
 # A third-party plugin project builds against the installed package and runs.
 if(BIS_BUILD_HOST)
   add_test(NAME example.out_of_tree_plugin

@@ -1,0 +1,38 @@
+# The Debian package (scripts/package.sh, or `cpack -G DEB` in the build
+# folder): one package, bis_<version>_amd64.deb, with the `bis` command, the
+# bundled plugins, scenarios and experiments, the SDK headers and the CMake
+# package files, installed under /usr.
+#
+# Runtime dependencies are not listed by hand: dpkg-shlibdeps reads every
+# ELF file of the package (the command and the plugins) and names the
+# Debian packages of the libraries they link. The one dependency it cannot
+# see is the SDK's: find_dependency(Eigen3) in bisConfig.cmake, a
+# header-only library, listed here. tests/package/check_package.sh checks
+# both against ldd and the installed CMake files.
+install(FILES README.md CHANGELOG.md docs/versioning.md docs/sdk-guide.md
+        DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME bis)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "benchmark platform for energy-function-based safe control")
+set(CPACK_PACKAGE_DESCRIPTION
+    "bis runs safe controllers (PFM, SMA, SSA, BFM, SSS and your own plugins) \
+on robot models that share space with humans, scores them for safety and \
+efficiency, sweeps their parameters and ranks them on the hybrid-score \
+leaderboard with its uncertainty. The package holds the bis command, the \
+bundled plugins, scenarios and experiments, and the SDK (headers and CMake \
+package) to build controller and robot-model plugins.")
+set(CPACK_PACKAGE_VENDOR "bis developers")
+set(CPACK_PACKAGE_CONTACT "bis developers")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+# bis_<version>_<arch>.deb, Debian's own naming.
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libeigen3-dev (>= 3.3)")
+# cmake is what a plugin author builds with (find_package(bis CONFIG)).
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "cmake (>= 3.25), g++")
+# Only what `cmake --install` installs goes in: no test or benchmark.
+include(CPack)

@@ -1,0 +1,143 @@
+#!/usr/bin/env bash
+# The Debian package, checked the way a user meets it: CPack builds it from
+# the build folder, dpkg-deb -x unpacks it into a temporary root, and from
+# there the packaged bis lists and loads its own plugins, sweeps its own
+# smoke experiment to the committed golden result, and an out-of-tree plugin
+# (examples/custom_controller) builds against the packaged CMake files and
+# runs. The declared dependencies (dpkg-deb -I) must be exactly the Debian
+# packages of the libraries the packaged ELF files link (readelf's NEEDED,
+# resolved by ldd, owned per dpkg -S), plus the SDK's Eigen.
+#   check_package.sh BUILD_DIR SOURCE_DIR
+# Leaves the unpacked root in BUILD_DIR/tests/scratch/package/root for the
+# CI template's test (tests/package/check_ci_template.sh).
+set -euo pipefail
+build_dir=$1
+source_dir=$2
+work=$build_dir/tests/scratch/package
+rm -rf "$work"
+mkdir -p "$work"
+fail() {
+  echo "check_package: $*" >&2
+  exit 1
+}
+# Show a step's log only when it fails.
+step() {
+  local log=$1
+  shift
+  "$@" > "$log" 2>&1 || { cat "$log"; fail "step failed: $*"; }
+}
+
+step "$work/cpack.log" bash -c "cd '$build_dir' && cpack -G DEB -B '$work/deb'"
+debs=("$work"/deb/*.deb)
+[ ${#debs[@]} -eq 1 ] || fail "expected one .deb, got: ${debs[*]}"
+deb=${debs[0]}
+version=$(dpkg-deb -f "$deb" Version)
+arch=$(dpkg-deb -f "$deb" Architecture)
+[ "$(basename "$deb")" = "bis_${version}_${arch}.deb" ] ||
+  fail "package file $(basename "$deb"), expected bis_${version}_${arch}.deb"
+[ "$arch" = "$(dpkg --print-architecture)" ] || fail "architecture $arch"
+
+dpkg-deb -x "$deb" "$work/root"
+prefix=$work/root/usr
+bis=$prefix/bin/bis
+
+# What the package holds.
+for f in bin/bis include/bis/plugin_abi.h include/bis/plugin.hpp \
+  include/bis/qp.hpp lib/cmake/bis/bisConfig.cmake \
+  lib/cmake/bis/bisConfigVersion.cmake lib/cmake/bis/bisTargets.cmake \
+  lib/cmake/bis/BisPlugin.cmake share/bis/scenarios/smoke.experiment \
+  share/bis/scenarios/table1.experiment share/bis/scenarios/original/LICENSE \
+  share/doc/bis/CHANGELOG.md share/doc/bis/versioning.md; do
+  [ -e "$prefix/$f" ] || fail "the package has no /usr/$f"
+done
+for p in "$build_dir"/lib/bis/plugins/*.so; do
+  [ -e "$prefix/lib/bis/plugins/$(basename "$p")" ] ||
+    fail "bundled plugin $(basename "$p") is not in the package"
+done
+if find "$work/root" -path '*tests*' -o -name '*bench*' | grep -q .; then
+  fail "test or benchmark files in the package"
+fi
+
+# The packaged bis, from the unpacked root.
+"$bis" --version > "$work/version.txt"
+head -1 "$work/version.txt" | grep -q "^bis $version " ||
+  fail "bis --version says '$(head -1 "$work/version.txt")', package $version"
+"$bis" plugins > "$work/plugins.txt"
+for name in ball3d arm4dof ssa sss bfm nullspace heuristic_human; do
+  grep -q "^  $name " "$work/plugins.txt" ||
+    fail "bis plugins does not list $name"
+done
+step "$work/smoke.log" "$bis" sweep --jobs=2 \
+  --experiment="$prefix/share/bis/scenarios/smoke.experiment" \
+  --out="$work/smoke.binpb"
+# Its plugins are the package's, not the build tree's.
+grep -aq "$prefix/lib/bis/plugins/" "$work/smoke.binpb" ||
+  fail "the sweep's provenance names no plugin under $prefix/lib/bis/plugins"
+if grep -aq "$build_dir/lib/bis/plugins/" "$work/smoke.binpb"; then
+  fail "the packaged bis loaded plugins from the build tree"
+fi
+step "$work/smoke_diff.log" "$bis" diff \
+  "$source_dir/results/golden/smoke.binpb" "$work/smoke.binpb"
+
+# A third-party plugin against the packaged SDK.
+step "$work/example_configure.log" cmake -S \
+  "$source_dir/examples/custom_controller" -B "$work/example" \
+  -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release
+grep -q "$prefix/lib/cmake/bis" "$work/example/CMakeCache.txt" ||
+  fail "the example did not find the packaged bis"
+step "$work/example_build.log" cmake --build "$work/example"
+"$bis" plugins --plugins="$work/example/cautious_ssa.so" |
+  grep -q "^  cautious_ssa 1.0.0" || fail "cautious_ssa is not listed"
+step "$work/example_run.log" "$bis" run \
+  --plugins="$work/example/cautious_ssa.so" --controller=cautious_ssa \
+  --param speed_gain=2 --robot=ball3d --out="$work/example.binpb"
+
+# Declared dependencies against what the ELF files link.
+depends=$(dpkg-deb -f "$deb" Depends)
+[ -n "$depends" ] || fail "the package declares no dependency"
+declared=$(echo "$depends" | tr ',|' '\n\n' | sed 's/(.*)//; s/ //g' |
+  grep . | sort -u)
+owner() {  # the Debian package of a library file, trying /usr-merged paths
+  local path=$1 real
+  real=$(readlink -f "$path")
+  for p in "$path" "$real" "${real#/usr}" "/usr$real"; do
+    if dpkg -S "$p" > /dev/null 2>&1; then
+      dpkg -S "$p" 2> /dev/null | head -1 | cut -d: -f1
+      return
+    fi
+  done
+  fail "no Debian package owns $path"
+}
+linked=$(
+  find "$work/root" -type f | while read -r f; do
+    file -b "$f" | grep -q '^ELF' || continue
+    needed=$(readelf -d "$f" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p')
+    for lib in $needed; do
+      # "libx.so.1 => /path (addr)", or "/path/ld-linux.so.2 (addr)".
+      path=$(ldd "$f" | awk -v l="$lib" '
+        $1 == l { print $3; exit }
+        $1 ~ ("/" l "$") { print $1; exit }')
+      [ -n "$path" ] && [ "$path" != "not" ] ||
+        fail "$f: $lib is not found by ldd"
+      owner "$path"
+    done
+  done | sort -u
+)
+[ -n "$linked" ] || fail "no linked library found"
+for p in $linked; do
+  echo "$declared" | grep -qx "$p" ||
+    fail "the package links a library of $p but does not depend on it" \
+      "(Depends: $depends)"
+done
+grep -q "find_dependency(Eigen3" "$prefix/lib/cmake/bis/bisConfig.cmake" ||
+  fail "bisConfig.cmake no longer needs Eigen3: revisit Depends"
+for p in $declared; do
+  [ "$p" = libeigen3-dev ] && continue
+  echo "$linked" | grep -qx "$p" ||
+    fail "Depends names $p, which no packaged file links (Depends: $depends)"
+done
+echo "$declared" | grep -qx libeigen3-dev ||
+  fail "Depends lacks libeigen3-dev, which the SDK's CMake package needs"
+dpkg-deb -I "$deb" > "$work/info.txt"
+echo "package: $deb"
+grep -E '^ (Package|Version|Architecture|Depends):' "$work/info.txt"
