@@ -7,10 +7,10 @@
 
 #include "command.h"
 #include "io/proto_io.h"
-#include "results/result_format.h"
 #include "loader/plugin_registry.h"
 #include "report/replay_page.h"
 #include "report/report_data.h"
+#include "results/result_format.h"
 
 DECLARE_string(plugins);
 DECLARE_string(out);

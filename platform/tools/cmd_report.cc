@@ -8,10 +8,10 @@
 #include "bis/experiment.pb.h"
 #include "command.h"
 #include "io/proto_io.h"
-#include "results/result_format.h"
 #include "loader/plugin_registry.h"
 #include "report/report_data.h"
 #include "report/report_page.h"
+#include "results/result_format.h"
 
 DECLARE_string(plugins);
 DECLARE_string(out);

@@ -7,6 +7,7 @@
 #include "bis/scenario.pb.h"
 #include "io/proto_io.h"
 #include "results/provenance.h"
+#include "results/result_format.h"
 #include "support/command.hpp"
 
 namespace bis::host {
@@ -51,6 +52,34 @@ TEST(Cli, HelpPerSubcommand) {
   EXPECT_NE(r.output.find("--controller"), std::string::npos);
   EXPECT_NE(r.output.find("--trace"), std::string::npos);
   EXPECT_EQ(r.output.find("--count"), std::string::npos);  // generate's
+}
+
+// The three versions a user reports, from the sources they come from.
+TEST(Cli, VersionPrintsPackageAbiAndResultFormat) {
+  const auto r = run_bis("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  const std::string abi =
+      std::to_string(BIS_ABI_MAJOR) + "." + std::to_string(BIS_ABI_MINOR);
+  const std::string format = std::to_string(host::kResultFormatVersion);
+  EXPECT_EQ(r.output.rfind("bis " + host::platform_version() + " (commit ", 0),
+            0u)
+      << r.output;
+  EXPECT_NE(r.output.find("\nplugin ABI " + abi +
+                          " (loads plugins built for "
+                          "ABI " +
+                          std::to_string(BIS_ABI_MAJOR) + ".x)\n"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("\nresult format " + format + " (reads formats " +
+                          std::to_string(host::kOldestResultFormatVersion) +
+                          " to " + format + ")\n"),
+            std::string::npos)
+      << r.output;
+  // The package version is CMake's project version.
+  std::ifstream cmake(std::string(BIS_SOURCE_DIR) + "/CMakeLists.txt");
+  std::string text((std::istreambuf_iterator<char>(cmake)), {});
+  EXPECT_NE(text.find("project(bis VERSION " + host::platform_version() + " "),
+            std::string::npos);
 }
 
 TEST(Cli, UnknownFlagAndCommand) {
