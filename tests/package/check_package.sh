@@ -47,21 +47,25 @@ for f in bin/bis include/bis/plugin_abi.h include/bis/plugin.hpp \
   lib/cmake/bis/bisConfigVersion.cmake lib/cmake/bis/bisTargets.cmake \
   lib/cmake/bis/BisPlugin.cmake share/bis/scenarios/smoke.experiment \
   share/bis/scenarios/table1.experiment share/bis/scenarios/original/LICENSE \
-  share/doc/bis/CHANGELOG.md share/doc/bis/versioning.md; do
+  share/doc/bis/CHANGELOG.md share/doc/bis/versioning.md \
+  lib/python3/dist-packages/bis/__init__.py \
+  lib/python3/dist-packages/bis/__init__.pyi; do
   [ -e "$prefix/$f" ] || fail "the package has no /usr/$f"
 done
 for p in "$build_dir"/lib/bis/plugins/*.so; do
   [ -e "$prefix/lib/bis/plugins/$(basename "$p")" ] ||
     fail "bundled plugin $(basename "$p") is not in the package"
 done
-if find "$work/root" -path '*tests*' -o -name '*bench*' | grep -q .; then
-  fail "test or benchmark files in the package"
-fi
+# (No `| grep -q` in this script: under pipefail, grep's early exit can fail
+# the writer with SIGPIPE.)
+stray=$(cd "$work/root" && find . -path '*/tests/*' -o -name '*bench*')
+[ -z "$stray" ] || fail "test or benchmark files in the package: $stray"
 
 # The packaged bis, from the unpacked root.
 "$bis" --version > "$work/version.txt"
-head -1 "$work/version.txt" | grep -q "^bis $version " ||
-  fail "bis --version says '$(head -1 "$work/version.txt")', package $version"
+first=$(sed -n 1p "$work/version.txt")
+[[ "$first" == "bis $version "* ]] ||
+  fail "bis --version says '$first', package $version"
 "$bis" plugins > "$work/plugins.txt"
 for name in ball3d arm4dof ssa sss bfm nullspace heuristic_human; do
   grep -q "^  $name " "$work/plugins.txt" ||
@@ -79,6 +83,15 @@ fi
 step "$work/smoke_diff.log" "$bis" diff \
   "$source_dir/results/golden/smoke.binpb" "$work/smoke.binpb"
 
+# The Python module from the package's dist-packages.
+PYTHONPATH=$prefix/lib/python3/dist-packages /usr/bin/python3 -c "
+import bis, sys
+r = bis.load(sys.argv[1])
+assert bis.__file__.startswith(sys.argv[2]), bis.__file__
+assert len(r.episodes) == len(r) > 0
+" "$work/smoke.binpb" "$prefix/" > "$work/python.log" 2>&1 ||
+  { cat "$work/python.log"; fail "import bis from the package failed"; }
+
 # A third-party plugin against the packaged SDK.
 step "$work/example_configure.log" cmake -S \
   "$source_dir/examples/custom_controller" -B "$work/example" \
@@ -86,8 +99,9 @@ step "$work/example_configure.log" cmake -S \
 grep -q "$prefix/lib/cmake/bis" "$work/example/CMakeCache.txt" ||
   fail "the example did not find the packaged bis"
 step "$work/example_build.log" cmake --build "$work/example"
-"$bis" plugins --plugins="$work/example/cautious_ssa.so" |
-  grep -q "^  cautious_ssa 1.0.0" || fail "cautious_ssa is not listed"
+"$bis" plugins --plugins="$work/example/cautious_ssa.so" > "$work/example.txt"
+grep -q "^  cautious_ssa 1.0.0" "$work/example.txt" ||
+  fail "cautious_ssa is not listed"
 step "$work/example_run.log" "$bis" run \
   --plugins="$work/example/cautious_ssa.so" --controller=cautious_ssa \
   --param speed_gain=2 --robot=ball3d --out="$work/example.binpb"
@@ -110,7 +124,7 @@ owner() {  # the Debian package of a library file, trying /usr-merged paths
 }
 linked=$(
   find "$work/root" -type f | while read -r f; do
-    file -b "$f" | grep -q '^ELF' || continue
+    [[ $(file -b "$f") == ELF* ]] || continue
     needed=$(readelf -d "$f" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p')
     for lib in $needed; do
       # "libx.so.1 => /path (addr)", or "/path/ld-linux.so.2 (addr)".
@@ -125,7 +139,7 @@ linked=$(
 )
 [ -n "$linked" ] || fail "no linked library found"
 for p in $linked; do
-  echo "$declared" | grep -qx "$p" ||
+  grep -qx "$p" <<< "$declared" ||
     fail "the package links a library of $p but does not depend on it" \
       "(Depends: $depends)"
 done
@@ -133,10 +147,10 @@ grep -q "find_dependency(Eigen3" "$prefix/lib/cmake/bis/bisConfig.cmake" ||
   fail "bisConfig.cmake no longer needs Eigen3: revisit Depends"
 for p in $declared; do
   [ "$p" = libeigen3-dev ] && continue
-  echo "$linked" | grep -qx "$p" ||
+  grep -qx "$p" <<< "$linked" ||
     fail "Depends names $p, which no packaged file links (Depends: $depends)"
 done
-echo "$declared" | grep -qx libeigen3-dev ||
+grep -qx libeigen3-dev <<< "$declared" ||
   fail "Depends lacks libeigen3-dev, which the SDK's CMake package needs"
 dpkg-deb -I "$deb" > "$work/info.txt"
 echo "package: $deb"
