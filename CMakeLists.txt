@@ -12,6 +12,8 @@ option(BIS_FUZZ "Build the fuzz target with libFuzzer, ASan and UBSan" OFF)
 option(BIS_WITH_MPI "Distribute bis sweep over MPI ranks" OFF)
 # OFF builds only the SDK, the plugins and their SDK-level tests.
 option(BIS_BUILD_HOST "Build the host, the bis command and their tests" ON)
+# The `bis` Python module (python/): pybind11 and NumPy, Debian's python3.
+option(BIS_WITH_PYTHON "Build the bis Python module" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -75,6 +77,11 @@ set_target_properties(bis_sdk PROPERTIES EXPORT_NAME sdk)
 if(BIS_BUILD_HOST)
   add_subdirectory(proto)
   add_subdirectory(platform)
+  # Not in a sanitizer build: the module would run inside an uninstrumented
+  # python3, which the sanitizer runtimes cannot join.
+  if(BIS_WITH_PYTHON AND NOT BIS_SANITIZE)
+    add_subdirectory(python)
+  endif()
 endif()
 add_subdirectory(plugins)
 if(BIS_FUZZ)

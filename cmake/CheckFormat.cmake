@@ -4,7 +4,8 @@ file(GLOB_RECURSE sources
   ${SOURCE_DIR}/plugins/*.hpp ${SOURCE_DIR}/plugins/*.cc
   ${SOURCE_DIR}/tests/*.hpp ${SOURCE_DIR}/tests/*.cc
   ${SOURCE_DIR}/tests/*.h ${SOURCE_DIR}/tests/*.c
-  ${SOURCE_DIR}/bench/*.cc ${SOURCE_DIR}/examples/*.hpp ${SOURCE_DIR}/examples/*.cc)
+  ${SOURCE_DIR}/bench/*.cc ${SOURCE_DIR}/examples/*.hpp ${SOURCE_DIR}/examples/*.cc
+  ${SOURCE_DIR}/python/*.cc ${SOURCE_DIR}/fuzz/*.cc)
 list(FILTER sources EXCLUDE REGEX "/build[^/]*/")
 execute_process(COMMAND ${CLANG_FORMAT} --dry-run --Werror ${sources}
   RESULT_VARIABLE rc ERROR_VARIABLE err)

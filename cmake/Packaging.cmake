@@ -32,7 +32,9 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libeigen3-dev (>= 3.3)")
-# cmake is what a plugin author builds with (find_package(bis CONFIG)).
+# cmake is what a plugin author builds with (find_package(bis CONFIG)); the
+# Python module (lib/python3/dist-packages/bis) imports NumPy.
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "cmake (>= 3.25), g++")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3, python3-numpy")
 # Only what `cmake --install` installs goes in: no test or benchmark.
 include(CPack)

@@ -16,6 +16,7 @@ packages=(
   libgflags-dev
   libgtest-dev libgmock-dev
   libbenchmark-dev
+  python3-dev pybind11-dev python3-numpy python3-pytest
   libopenmpi-dev openmpi-bin
   time
   chromium

@@ -40,6 +40,16 @@ if(NOT BIS_SANITIZE)
   set_tests_properties(docs.doxygen PROPERTIES LABELS docs TIMEOUT 300)
 endif()
 
+# The Python module's tests (tests/python, pytest), against the build tree's
+# module and bis command.
+if(TARGET bis_python)
+  add_test(NAME python.pytest
+    COMMAND ${BIS_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+            ${PROJECT_SOURCE_DIR}/tests/python)
+  set_tests_properties(python.pytest PROPERTIES LABELS python TIMEOUT 300
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python;BIS_BINARY=$<TARGET_FILE:bis>;BIS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()
+
 # Fuzzing: fuzz/run_fuzz.sh builds the libFuzzer target in its own clang
 # configuration and runs a bounded number of inputs (ctest -L fuzz). Not in
 # a BIS_SANITIZE build: the fuzzer is sanitized already, and clang's static

@@ -1,0 +1,30 @@
+# The `bis` Python module (pybind11, NumPy): build/python/bis is importable
+# with PYTHONPATH=build/python; installed into lib/python3/dist-packages.
+#
+# Debian's interpreter by default: python3-numpy and python3-pybind11 are
+# built for it (another one: -DPython3_EXECUTABLE=...).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.6 CONFIG REQUIRED)
+# For the tests (tests/CMakeLists.txt), outside this folder's scope.
+set(BIS_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL
+    "the interpreter the module is built for")
+
+set(BIS_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/bis)
+pybind11_add_module(bis_python MODULE src/result_module.cc)
+target_link_libraries(bis_python PRIVATE bis_host)
+set_target_properties(bis_python PROPERTIES
+  OUTPUT_NAME _bis
+  LIBRARY_OUTPUT_DIRECTORY ${BIS_PYTHON_DIR})
+# The pure-Python part beside the extension, so that the build tree is a
+# package folder.
+set(bis_python_files bis/__init__.py bis/__init__.pyi bis/py.typed)
+foreach(f ${bis_python_files})
+  configure_file(${f} ${CMAKE_BINARY_DIR}/python/${f} COPYONLY)
+endforeach()
+
+set(BIS_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/bis)
+install(TARGETS bis_python LIBRARY DESTINATION ${BIS_PYTHON_INSTALL_DIR})
+install(FILES ${bis_python_files} DESTINATION ${BIS_PYTHON_INSTALL_DIR})

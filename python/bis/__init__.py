@@ -1,0 +1,149 @@
+"""bis from Python: result files as NumPy arrays.
+
+    import bis
+    r = bis.load("results/golden/smoke.binpb")
+    r.episodes["collisions"].mean()            # NumPy structured array
+    pandas.DataFrame(r.columns("intervals"))   # one line, when pandas is there
+
+A result file of any format bis reads (binary ``.binpb`` or text) is read by
+the host's own reader, so the tables are exactly those of ``bis export``.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Any, Dict, List
+
+import numpy as np
+
+from . import _bis
+
+__all__ = ["Error", "Result", "load", "version", "abi_version",
+           "result_format"]
+
+#: A file that cannot be read, or is not a result of a format bis reads;
+#: the message is the one line the ``bis`` command prints.
+Error = _bis.Error
+#: The package version, e.g. "1.0.0".
+version: str = _bis.version
+#: The plugin ABI this module's host speaks, e.g. "1.1".
+abi_version: str = _bis.abi_version
+#: The result format this module reads up to (and writes).
+result_format: int = _bis.result_format
+
+_TABLES = ("episodes", "aggregates", "intervals", "methods")
+
+
+class Result:
+    """One result file. Tables are NumPy structured arrays (one row per
+    episode, configuration or method, the columns of ``bis export``); the
+    rest of the file comes as plain dicts and lists with the .proto field
+    names."""
+
+    def __init__(self, path: str) -> None:
+        self.path = str(path)
+        self._file = _bis.Result(self.path)
+        self._head: Dict[str, Any] = json.loads(self._file.json())
+        self._tables: Dict[str, np.ndarray] = {}
+
+    def columns(self, table: str = "episodes") -> Dict[str, np.ndarray]:
+        """The table as a dict of columns, in column order:
+        ``pandas.DataFrame(result.columns("episodes"))``. Numbers are
+        float64 (absent: NaN), counts and seeds uint64, text str."""
+        names, arrays = self._file.table(table)
+        return dict(zip(names, arrays))
+
+    def table(self, table: str) -> np.ndarray:
+        """The table as a structured array (``episodes``, ``aggregates``,
+        ``intervals`` with bootstrap intervals, ``methods`` with hybrid
+        scores, P(best) and probabilities of improvement)."""
+        if table not in self._tables:
+            cols = self.columns(table)
+            self._tables[table] = np.rec.fromarrays(
+                list(cols.values()), names=list(cols.keys())).view(np.ndarray)
+        return self._tables[table]
+
+    @property
+    def episodes(self) -> np.ndarray:
+        """One row per episode: configuration id, robot, controller, label,
+        parameters, scenario, replication, seed, status, reason, metrics."""
+        return self.table("episodes")
+
+    @property
+    def aggregates(self) -> np.ndarray:
+        """One row per configuration: means over its OK episodes."""
+        return self.table("aggregates")
+
+    @property
+    def intervals(self) -> np.ndarray:
+        """One row per configuration: efficiency, collisions and safety
+        means over scenarios with their 95% bootstrap intervals."""
+        return self.table("intervals")
+
+    @property
+    def methods(self) -> np.ndarray:
+        """One row per (robot model, method): the hybrid score with its
+        interval, P(null), P(best), held-out score, P(improvement)."""
+        return self.table("methods")
+
+    @property
+    def schema_version(self) -> int:
+        """The result format, after the upgrade on reading (the current)."""
+        return int(self._head.get("schema_version", 0))
+
+    @property
+    def experiment(self) -> str:
+        return self._head.get("experiment", "")
+
+    @property
+    def scenarios(self) -> List[str]:
+        return list(self._head.get("scenarios", []))
+
+    @property
+    def replications(self) -> int:
+        return int(self._head.get("replications", 1))
+
+    @property
+    def options(self) -> Dict[str, Any]:
+        """The experiment's options (estimation, safety_score, ...)."""
+        return self._head.get("options", {})
+
+    @property
+    def provenance(self) -> Dict[str, Any]:
+        """Platform version, commit, build, compiler, plugins (name,
+        version, kind, library, content hash), host, time, command, input
+        fingerprint."""
+        return self._head.get("provenance", {})
+
+    @property
+    def configurations(self) -> List[Dict[str, Any]]:
+        """Every configuration: id, robot, controller, label, parameters."""
+        return self._head.get("configurations", [])
+
+    def __len__(self) -> int:
+        return self._file.episode_count
+
+    def episode(self, i: int) -> Dict[str, Any]:
+        """Episode i as a dict (every field but the trace): status, reason,
+        metrics, timing, seed, replication, per-entity results."""
+        e = json.loads(self._file.json(i))
+        # The protobuf JSON mapping writes 64-bit integers as strings.
+        e["seed"] = int(e.get("seed", 0))
+        return e
+
+    def trace(self, i: int) -> Dict[str, Any]:
+        """Episode i's trace: each per-frame field as an array with one row
+        per frame (``robot_state``: frames x state_dim, ``phi``: frames), and
+        frame_count, state_dim, control_dim, entity_count."""
+        return self._file.trace(i)
+
+    def __repr__(self) -> str:
+        return (f"<bis.Result {self.path!r}: {len(self.configurations)} "
+                f"configurations, {len(self.scenarios)} scenarios x "
+                f"{self.replications}, {len(self)} episodes>")
+
+
+def load(path: str) -> Result:
+    """Reads a result file (binary or text, any format bis reads). Raises
+    bis.Error with the one line ``bis`` would print for a bad file."""
+    return Result(path)
