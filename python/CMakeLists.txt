@@ -6,7 +6,8 @@
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif()
-find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(Python3 3.9 REQUIRED
+             COMPONENTS Interpreter Development.Module Development.Embed)
 find_package(pybind11 2.6 CONFIG REQUIRED)
 # For the tests (tests/CMakeLists.txt), outside this folder's scope.
 set(BIS_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL
@@ -24,6 +25,16 @@ set(bis_python_files bis/__init__.py bis/__init__.pyi bis/py.typed)
 foreach(f ${bis_python_files})
   configure_file(${f} ${CMAKE_BINARY_DIR}/python/${f} COPYONLY)
 endforeach()
+
+# The bridge that runs Python classes as controllers (`--python`), beside
+# the bundled plugins' folder rather than in it, so that no other command
+# starts an interpreter.
+add_library(bis_python_bridge MODULE bridge/bridge.cc)
+target_link_libraries(bis_python_bridge PRIVATE bis::sdk pybind11::embed
+                      Python3::Python)
+set_target_properties(bis_python_bridge PROPERTIES PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/bis/python)
+install(TARGETS bis_python_bridge LIBRARY DESTINATION lib/bis/python)
 
 set(BIS_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/bis)
 install(TARGETS bis_python LIBRARY DESTINATION ${BIS_PYTHON_INSTALL_DIR})

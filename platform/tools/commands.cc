@@ -6,12 +6,12 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
       {"plugins", "list the loaded plugins with their parameters",
        "bis plugins [--format=text|json] [--plugins=lib.so,...]",
-       "tools/cmd_plugins.cc", "plugins,format", &run_plugins},
+       "tools/cmd_plugins.cc", "plugins,python,format", &run_plugins},
       {"run", "run one robot model with one controller on scenarios",
        "bis run --scenario=FILE|DIR --robot=NAME --controller=NAME "
        "[--param name=value ...] [--trace] [--out=FILE]",
-       "tools/cmd_run.cc", "plugins,out,force,jobs,isolate,episode_timeout",
-       &run_run},
+       "tools/cmd_run.cc",
+       "plugins,python,out,force,jobs,isolate,episode_timeout", &run_run},
       {"generate",
        "generate a scenario set (goals, obstacles and the humans' motion)",
        "bis generate --count=N --seconds=S --fps=F --seed=K [--humans=N] "
@@ -26,7 +26,8 @@ const std::vector<Command>& commands() {
        "[--resume] [--shard=i/N] [--isolate] [--episode_timeout=60s]; "
        "mpirun -np N bis sweep ... in a build with BIS_WITH_MPI",
        "tools/cmd_sweep.cc",
-       "plugins,out,force,jobs,experiment,isolate,episode_timeout", &run_sweep},
+       "plugins,python,out,force,jobs,experiment,isolate,episode_timeout",
+       &run_sweep},
       {"merge", "join the partial results of bis sweep --shard i/N",
        "bis merge SHARD.binpb... --out=FILE.binpb [--force]",
        "tools/cmd_merge.cc", "out,force", &run_merge},

@@ -5,6 +5,10 @@
 DEFINE_string(plugins, "",
               "Comma-separated plugin libraries to load besides the bundled "
               "ones");
+DEFINE_string(python, "",
+              "Comma-separated Python controller classes to load, each "
+              "module:Class or path/file.py:Class (their episodes run in "
+              "worker processes unless --noisolate)");
 DEFINE_string(format, "",
               "Output format (plugins: text|json; generate: binary|text; "
               "export: csv|json)");

@@ -3,6 +3,7 @@
 
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -11,6 +12,9 @@
 
 #include "command.h"
 #include "results/provenance.h"
+
+DECLARE_string(plugins);
+DECLARE_string(python);
 #include "run/worker_pool.h"
 
 namespace bis::tools {
@@ -51,6 +55,26 @@ void print_help(const Command& command) {
                                    : f.default_value.c_str(),
                 f.description.c_str());
   }
+}
+
+// --python=module:Class,...: the bridge library joins --plugins, and the
+// classes reach it (and every worker process) through the environment.
+bool use_python_bridge(const char* command) {
+  namespace fs = std::filesystem;
+  const fs::path exe(boost::dll::program_location().string());
+  const fs::path bridge = (exe.parent_path() / ".." / "lib" / "bis" / "python" /
+                           "bis_python_bridge.so")
+                              .lexically_normal();
+  if (!fs::is_regular_file(bridge)) {
+    std::fprintf(stderr,
+                 "bis %s: --python: %s: no such file (this bis was built "
+                 "without Python: BIS_WITH_PYTHON=OFF)\n",
+                 command, bridge.c_str());
+    return false;
+  }
+  ::setenv("BIS_PYTHON_CONTROLLERS", FLAGS_python.c_str(), 1);
+  FLAGS_plugins += (FLAGS_plugins.empty() ? "" : ",") + bridge.string();
+  return true;
 }
 
 }  // namespace
@@ -160,6 +184,8 @@ int main(int argc, char** argv) {
   gflags::SetUsageMessage(command->usage);
   gflags::AllowCommandLineReparsing();
   gflags::ParseCommandLineNonHelpFlags(&gargc, &gptr, true);
+  if (!FLAGS_python.empty() && !use_python_bridge(command->name))
+    return kExitUsage;
   std::vector<std::string> positional(gptr + 1, gptr + gargc);
   positional.insert(positional.end(), repeated.begin(), repeated.end());
   return command->run(positional);
