@@ -6,9 +6,11 @@
 # Runtime dependencies are not listed by hand: dpkg-shlibdeps reads every
 # ELF file of the package (the command and the plugins) and names the
 # Debian packages of the libraries they link. The one dependency it cannot
-# see is the SDK's: find_dependency(Eigen3) in bisConfig.cmake, a
-# header-only library, listed here. tests/package/check_package.sh checks
-# both against ldd and the installed CMake files.
+# see are the SDK's, find_dependency(Eigen3) in bisConfig.cmake (a
+# header-only library), and the Python module's: it is an extension of
+# Debian's python3 (not linked with libpython) that imports NumPy.
+# tests/package/check_package.sh checks them against ldd, the installed
+# CMake files and the module's file name.
 install(FILES README.md CHANGELOG.md docs/versioning.md docs/sdk-guide.md
         DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
@@ -32,9 +34,14 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libeigen3-dev (>= 3.3)")
-# cmake is what a plugin author builds with (find_package(bis CONFIG)); the
-# Python module (lib/python3/dist-packages/bis) imports NumPy.
-set(CPACK_DEBIAN_PACKAGE_SUGGESTS "cmake (>= 3.25), g++")
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3, python3-numpy")
+if(TARGET bis_python)
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", python3 (>= "
+         "${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< "
+         "${Python3_VERSION_MAJOR}.${BIS_PYTHON_NEXT_MINOR}), python3-numpy")
+endif()
+# cmake and a compiler are what a plugin author builds with
+# (find_package(bis CONFIG)); `mpirun -np N bis sweep` needs Open MPI's
+# launcher (the library is a dependency: the command is built with MPI).
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "cmake (>= 3.25), g++, openmpi-bin")
 # Only what `cmake --install` installs goes in: no test or benchmark.
 include(CPack)

@@ -9,9 +9,14 @@ endif()
 find_package(Python3 3.9 REQUIRED
              COMPONENTS Interpreter Development.Module Development.Embed)
 find_package(pybind11 2.6 CONFIG REQUIRED)
-# For the tests (tests/CMakeLists.txt), outside this folder's scope.
+# For the tests (tests/CMakeLists.txt) and the package's dependencies
+# (cmake/Packaging.cmake), outside this folder's scope.
 set(BIS_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL
     "the interpreter the module is built for")
+set(Python3_VERSION_MAJOR ${Python3_VERSION_MAJOR} PARENT_SCOPE)
+set(Python3_VERSION_MINOR ${Python3_VERSION_MINOR} PARENT_SCOPE)
+math(EXPR next_minor "${Python3_VERSION_MINOR} + 1")
+set(BIS_PYTHON_NEXT_MINOR ${next_minor} PARENT_SCOPE)
 
 set(BIS_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/bis)
 pybind11_add_module(bis_python MODULE src/result_module.cc)
@@ -36,6 +41,7 @@ set_target_properties(bis_python_bridge PROPERTIES PREFIX ""
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/bis/python)
 install(TARGETS bis_python_bridge LIBRARY DESTINATION lib/bis/python)
 
-set(BIS_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/bis)
+# Debian's folder for modules of its python3, whatever the multiarch LIBDIR.
+set(BIS_PYTHON_INSTALL_DIR lib/python3/dist-packages/bis)
 install(TARGETS bis_python LIBRARY DESTINATION ${BIS_PYTHON_INSTALL_DIR})
 install(FILES ${bis_python_files} DESTINATION ${BIS_PYTHON_INSTALL_DIR})

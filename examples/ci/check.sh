@@ -42,7 +42,12 @@ if [ -z "${BIS_PREFIX:-}" ]; then
   fi
 fi
 # Absolute paths: cmake and bis run from other folders.
-abs() { echo "$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"; }
+abs() {
+  local dir
+  dir=$(cd "$(dirname "$1")" 2> /dev/null && pwd) ||
+    { echo "check.sh: $(dirname "$1"): no such folder" >&2; exit 2; }
+  echo "$dir/$(basename "$1")"
+}
 [ -d "$BIS_PREFIX" ] || { echo "check.sh: $BIS_PREFIX: no such folder" >&2; exit 2; }
 BIS_PREFIX=$(cd "$BIS_PREFIX" && pwd)
 bis=$BIS_PREFIX/bin/bis
@@ -57,9 +62,13 @@ fi
 plugin_dir=$(cd "$plugin_dir" && pwd)
 experiment=$(abs "$experiment")
 golden=$(abs "$golden")
-work=${BIS_CI_WORK:-$(mktemp -d)}
-mkdir -p "$work"
-work=$(cd "$work" && pwd)
+if [ -n "${BIS_CI_WORK:-}" ]; then
+  mkdir -p "$BIS_CI_WORK"
+  work=$(cd "$BIS_CI_WORK" && pwd)
+else
+  work=$(mktemp -d)
+  trap 'rm -rf "$work"' EXIT
+fi
 
 # Show a step's log only when it fails.
 step() {
@@ -75,8 +84,17 @@ step() {
 step configure cmake -S "$plugin_dir" -B "$work/build" \
   -DCMAKE_PREFIX_PATH="$BIS_PREFIX" -DCMAKE_BUILD_TYPE=Release
 step build cmake --build "$work/build" -j "$(nproc)"
-plugins=$(find "$work/build" -maxdepth 2 -name '*.so' | sort | paste -sd, -)
-[ -n "$plugins" ] || { echo "check.sh: the build made no plugin (.so)" >&2; exit 1; }
+# The plugins are the shared libraries that export bis's entry symbol.
+plugins=$(find "$work/build" -name '*.so' -not -path '*/CMakeFiles/*' |
+  sort | while read -r so; do
+    if nm -D --defined-only "$so" 2> /dev/null |
+      awk '$3 == "bis_plugin_library" { found = 1 } END { exit !found }'; then
+      echo "$so"
+    fi
+  done | paste -sd, -)
+[ -n "$plugins" ] ||
+  { echo "check.sh: the build made no bis plugin (no .so exports bis_plugin_library)" >&2; exit 1; }
+
 step sweep "$bis" sweep --plugins="$plugins" --experiment="$experiment" \
   --out="$work/result.binpb" --force
 if [ $update -eq 1 ]; then

@@ -107,6 +107,18 @@ class Result {
   std::pair<std::vector<std::string>, py::list> table(
       const std::string& name) const {
     host::Table t;
+    try {
+      t = make_table(name);
+    } catch (const host::ExportError& e) {
+      throw host::FileError(path_ + ": " + e.what());
+    }
+    py::list arrays;
+    for (size_t c = 0; c < t.columns.size(); ++c) arrays.append(column(t, c));
+    return {t.columns, arrays};
+  }
+
+  host::Table make_table(const std::string& name) const {
+    host::Table t;
     if (name == "episodes") {
       t = host::episode_table(file_);
     } else if (name == "aggregates") {
@@ -121,9 +133,7 @@ class Result {
           "intervals or methods, got '" +
           name + "'");
     }
-    py::list arrays;
-    for (size_t c = 0; c < t.columns.size(); ++c) arrays.append(column(t, c));
-    return {t.columns, arrays};
+    return t;
   }
 
   // The whole file but its episodes, or one episode, as JSON with the
@@ -158,9 +168,13 @@ class Result {
     const auto* r = tr.GetReflection();
     const int frames = static_cast<int>(tr.frame_count());
     py::dict out;
+    using Field = google::protobuf::FieldDescriptor;
     for (int f = 0; f < d->field_count(); ++f) {
       const auto* field = d->field(f);
       if (!field->is_repeated()) {
+        if (field->cpp_type() != Field::CPPTYPE_UINT32)
+          throw py::value_error("trace." + field->name() +
+                                ": a field type this module does not read");
         out[py::str(field->name())] = r->GetUInt32(tr, field);
         continue;
       }
@@ -175,24 +189,40 @@ class Result {
       const int width = size / frames;
       std::vector<py::ssize_t> shape{frames};
       if (width > 1) shape.push_back(width);
-      if (field->cpp_type() ==
-          google::protobuf::FieldDescriptor::CPPTYPE_BOOL) {
-        py::array_t<bool> a(shape);
-        bool* p = a.mutable_data();
-        for (int i = 0; i < size; ++i) p[i] = r->GetRepeatedBool(tr, field, i);
-        out[py::str(field->name())] = a;
-      } else {
-        py::array_t<double> a(shape);
-        double* p = a.mutable_data();
-        for (int i = 0; i < size; ++i)
-          p[i] = r->GetRepeatedDouble(tr, field, i);
-        out[py::str(field->name())] = a;
+      switch (field->cpp_type()) {
+        case Field::CPPTYPE_BOOL:
+          out[py::str(field->name())] = repeated<bool>(shape, size, [&](int i) {
+            return r->GetRepeatedBool(tr, field, i);
+          });
+          break;
+        case Field::CPPTYPE_UINT32:
+          out[py::str(field->name())] = repeated<uint32_t>(
+              shape, size,
+              [&](int i) { return r->GetRepeatedUInt32(tr, field, i); });
+          break;
+        case Field::CPPTYPE_DOUBLE:
+          out[py::str(field->name())] = repeated<double>(
+              shape, size,
+              [&](int i) { return r->GetRepeatedDouble(tr, field, i); });
+          break;
+        default:
+          throw py::value_error("trace." + field->name() +
+                                ": a field type this module does not read");
       }
     }
     return out;
   }
 
  private:
+  template <class T, class Get>
+  static py::array_t<T> repeated(const std::vector<py::ssize_t>& shape,
+                                 int size, Get get) {
+    py::array_t<T> a(shape);
+    T* p = a.mutable_data();
+    for (int i = 0; i < size; ++i) p[i] = get(i);
+    return a;
+  }
+
   int check_episode(int i) const {
     if (i < 0 || i >= file_.episodes_size())
       throw py::index_error(
@@ -213,8 +243,6 @@ PYBIND11_MODULE(_bis, m) {
   m.doc() = "The C++ side of the bis Python module (use bis.load).";
   // The host's one-line file errors, as one Python exception type.
   py::register_exception<bis::host::FileError>(m, "Error", PyExc_RuntimeError);
-  py::register_exception<bis::host::ExportError>(m, "ExportError",
-                                                 PyExc_RuntimeError);
   m.attr("version") = bis::host::platform_version();
   m.attr("abi_version") =
       std::to_string(BIS_ABI_MAJOR) + "." + std::to_string(BIS_ABI_MINOR);

@@ -80,8 +80,9 @@ TEST(ResultFormat, NewerAndUnversionedFilesAreRefusedWithOneLine) {
   }
 }
 
-// A golden written by an older format compares equal to the same content
-// written by this build: upgrading bis alone does not fail a user's diff.
+// The upgrade is the whole difference between the formats: a format-1 file
+// and the same content written in the current format compare equal (what
+// changes between the builds' results is their content: CHANGELOG.md).
 TEST(ResultFormat, DiffSeesNoDifferenceBetweenFormatsOfTheSameContent) {
   const std::string dir = scratch_dir("result_format_diff");
   bis::v1::ResultFile r;

@@ -27,7 +27,7 @@ step() {
   "$@" > "$log" 2>&1 || { cat "$log"; fail "step failed: $*"; }
 }
 
-step "$work/cpack.log" bash -c "cd '$build_dir' && cpack -G DEB -B '$work/deb'"
+step "$work/cpack.log" cpack -G DEB -B "$work/deb" --config "$build_dir/CPackConfig.cmake"
 debs=("$work"/deb/*.deb)
 [ ${#debs[@]} -eq 1 ] || fail "expected one .deb, got: ${debs[*]}"
 deb=${debs[0]}
@@ -47,9 +47,7 @@ for f in bin/bis include/bis/plugin_abi.h include/bis/plugin.hpp \
   lib/cmake/bis/bisConfigVersion.cmake lib/cmake/bis/bisTargets.cmake \
   lib/cmake/bis/BisPlugin.cmake share/bis/scenarios/smoke.experiment \
   share/bis/scenarios/table1.experiment share/bis/scenarios/original/LICENSE \
-  share/doc/bis/CHANGELOG.md share/doc/bis/versioning.md \
-  lib/python3/dist-packages/bis/__init__.py \
-  lib/python3/dist-packages/bis/__init__.pyi; do
+  share/doc/bis/CHANGELOG.md share/doc/bis/versioning.md; do
   [ -e "$prefix/$f" ] || fail "the package has no /usr/$f"
 done
 for p in "$build_dir"/lib/bis/plugins/*.so; do
@@ -83,8 +81,18 @@ fi
 step "$work/smoke_diff.log" "$bis" diff \
   "$source_dir/results/golden/smoke.binpb" "$work/smoke.binpb"
 
-# The Python module from the package's dist-packages.
-PYTHONPATH=$prefix/lib/python3/dist-packages /usr/bin/python3 -c "
+# The Python module (in a build with it) from the package's dist-packages.
+python=0
+if [ -d "$build_dir/python/bis" ]; then
+  python=1
+  for f in __init__.py __init__.pyi py.typed; do
+    [ -e "$prefix/lib/python3/dist-packages/bis/$f" ] ||
+      fail "the package has no /usr/lib/python3/dist-packages/bis/$f"
+  done
+  [ -e "$prefix/lib/bis/python/bis_python_bridge.so" ] ||
+    fail "the package has no Python bridge (/usr/lib/bis/python)"
+fi
+[ $python -eq 0 ] || PYTHONPATH=$prefix/lib/python3/dist-packages /usr/bin/python3 -c "
 import bis, sys
 r = bis.load(sys.argv[1])
 assert bis.__file__.startswith(sys.argv[2]), bis.__file__
@@ -145,13 +153,26 @@ for p in $linked; do
 done
 grep -q "find_dependency(Eigen3" "$prefix/lib/cmake/bis/bisConfig.cmake" ||
   fail "bisConfig.cmake no longer needs Eigen3: revisit Depends"
+# What no ELF file shows: the SDK's Eigen, and the Python module's
+# interpreter (the one its file name is built for) and NumPy.
+unlinked=libeigen3-dev
+if [ $python -eq 1 ]; then
+  unlinked=$(printf '%s\n' libeigen3-dev python3 python3-numpy)
+  module=$(cd "$prefix/lib/python3/dist-packages/bis" && ls _bis.cpython-*.so)
+  tag=${module#_bis.cpython-}
+  tag=${tag%%-*}  # e.g. 311
+  want="python3 (>= ${tag:0:1}.${tag:1}), python3 (<< ${tag:0:1}.$((${tag:1} + 1)))"
+  [[ "$depends" == *"$want"* ]] ||
+    fail "the module is built for Python ${tag:0:1}.${tag:1}: Depends lacks '$want' ($depends)"
+fi
+for p in $unlinked; do
+  grep -qx "$p" <<< "$declared" || fail "Depends lacks $p ($depends)"
+done
 for p in $declared; do
-  [ "$p" = libeigen3-dev ] && continue
+  grep -qx "$p" <<< "$unlinked" && continue
   grep -qx "$p" <<< "$linked" ||
     fail "Depends names $p, which no packaged file links (Depends: $depends)"
 done
-grep -qx libeigen3-dev <<< "$declared" ||
-  fail "Depends lacks libeigen3-dev, which the SDK's CMake package needs"
 dpkg-deb -I "$deb" > "$work/info.txt"
 echo "package: $deb"
 grep -E '^ (Package|Version|Architecture|Depends):' "$work/info.txt"

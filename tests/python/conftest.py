@@ -1,5 +1,5 @@
 """Where the tests find the bis command, the sources and a scratch folder
-(set by ctest; see tests/python/CMakeLists.txt)."""
+(set by ctest: the python.pytest test of tests/CMakeLists.txt)."""
 import os
 import pathlib
 import subprocess

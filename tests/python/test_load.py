@@ -137,3 +137,37 @@ def test_bad_files_raise_the_line_the_cli_prints(tmp_path, bis_command):
     with pytest.raises(bis.Error) as e:
         bis.load(str(garbage))
     assert err.strip() == f"bis export: {e.value}"
+
+
+def test_crowd_traces_carry_their_entity_columns(tmp_path, bis_command,
+                                                 source_dir):
+    out = tmp_path / "crowd.binpb"
+    code, _, err = bis_command(
+        "run", "--robot=ball3d", "--controller=ssa", "--trace",
+        f"--scenario={source_dir}/scenarios/crowd/scenario_000.binpb",
+        f"--out={out}")
+    assert code == 0, err
+    t = bis.load(str(out)).trace(0)
+    frames, entities = t["frame_count"], t["entity_count"]
+    assert entities == 5  # three humans, a pillar and a box
+    assert t["nearest_entity"].dtype == np.uint32
+    assert t["nearest_entity"].shape == (frames,)
+    assert (t["nearest_entity"] < entities).all()
+    assert t["entity_distance"].shape == (frames, entities)
+    # The nearest entity is the one at the smallest true distance.
+    rows = np.arange(frames)
+    np.testing.assert_array_equal(
+        t["entity_distance"][rows, t["nearest_entity"]],
+        t["entity_distance"].min(axis=1))
+
+
+def test_an_inconsistent_file_raises_bis_error_naming_it(tmp_path,
+                                                         bis_command):
+    bad = tmp_path / "bad.txtpb"
+    bad.write_text('schema_version: 2\nscenarios: "s"\n'
+                   'episodes { configuration: 5 scenario: "s" }\n')
+    code, _, err = bis_command("export", bad)
+    assert code == 2
+    with pytest.raises(bis.Error) as e:
+        bis.load(str(bad)).episodes
+    assert err.strip() == f"bis export: {e.value}"
