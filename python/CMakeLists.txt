@@ -19,7 +19,8 @@ math(EXPR next_minor "${Python3_VERSION_MINOR} + 1")
 set(BIS_PYTHON_NEXT_MINOR ${next_minor} PARENT_SCOPE)
 
 set(BIS_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/bis)
-pybind11_add_module(bis_python MODULE src/result_module.cc)
+pybind11_add_module(bis_python MODULE src/module.cc src/result_module.cc
+                    src/episode_module.cc)
 target_link_libraries(bis_python PRIVATE bis_host)
 set_target_properties(bis_python PROPERTIES
   OUTPUT_NAME _bis

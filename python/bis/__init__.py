@@ -12,13 +12,13 @@ the host's own reader, so the tables are exactly those of ``bis export``.
 from __future__ import annotations
 
 import json
-from typing import Any, Dict, List
+from typing import Any, Dict, List, Optional
 
 import numpy as np
 
 from . import _bis
 
-__all__ = ["Error", "Result", "load", "version", "abi_version",
+__all__ = ["Episode", "Error", "Result", "load", "version", "abi_version",
            "result_format"]
 
 #: A file that cannot be read, or is not a result of a format bis reads;
@@ -141,6 +141,69 @@ class Result:
         return (f"<bis.Result {self.path!r}: {len(self.configurations)} "
                 f"configurations, {len(self.scenarios)} scenarios x "
                 f"{self.replications}, {len(self)} episodes>")
+
+
+class Episode:
+    """One episode of a robot model on a scenario, stepped from Python with
+    the Gymnasium conventions (Gymnasium itself is not needed):
+
+        env = bis.Episode("ball3d", "scenarios/smoke/scenario_000.txtpb")
+        obs, info = env.reset()
+        while True:
+            u = my_policy(obs)                  # obs["u0"] is the reference
+            obs, reward, terminated, truncated, info = env.step(u)
+            if terminated or truncated:
+                break
+        info["metrics"]                         # what bis run would report
+
+    The observation is what a controller receives (a dict): ``x``, ``u0``,
+    ``f``, ``g`` (n_x x n_u), ``u_min``, ``u_max``, ``dt``, ``metric`` (the
+    model's control metric or None), ``frame`` and ``pairs``, one dict per
+    human or obstacle, nearest first, with ``distance``, ``distance_rate``,
+    the closest points with their velocities (and the obstacle point's
+    acceleration), ``body`` and the 6 x n_x ``jacobian`` of [c_r; c_r_dot].
+    ``info`` holds the frame, the seed and the metrics so far.
+
+    The reward of a step is the goals reached minus ``collision_penalty``
+    per frame in collision scored in it (a frame's contact is scored at the
+    next frame, as the benchmark does), so an episode's return is
+    ``efficiency - collision_penalty * collision_frames``. ``terminated`` is
+    True after the scenario's last frame; ``truncated`` is always False.
+
+    ``reset()`` without a seed uses the seed ``bis run`` gives this
+    scenario (and ``replication``), so that the same controls give the same
+    metrics as ``bis run``; ``reset(seed=k)`` draws the noise from seed k.
+    Bad arguments raise bis.Error with the line ``bis run`` prints.
+    """
+
+    def __init__(self, robot: str, scenario: str, *,
+                 robot_params: Optional[Dict[str, Any]] = None,
+                 estimation: str = "kalman", safety_score: str = "bis",
+                 human: str = "passive", scenario_index: int = 0,
+                 replication: int = 0, collision_penalty: float = 1.0,
+                 trace: bool = False) -> None:
+        params = {k: str(v).lower() if isinstance(v, bool) else str(v)
+                  for k, v in (robot_params or {}).items()}
+        self._episode = _bis.Episode(
+            robot, str(scenario), params, estimation, safety_score, human,
+            scenario_index, replication, float(collision_penalty), trace)
+
+    @property
+    def frame_count(self) -> int:
+        """Frames in the scenario (steps until terminated)."""
+        return self._episode.frame_count
+
+    def reset(self, *, seed: Optional[int] = None,
+              options: Optional[Dict[str, Any]] = None):
+        """Starts the episode again: (observation, info)."""
+        del options  # Gymnasium's signature; nothing to choose here
+        return self._episode.reset(seed)
+
+    def step(self, u):
+        """Applies u (n_u values) for one frame: (observation, reward,
+        terminated, truncated, info); the observation is None once
+        terminated."""
+        return self._episode.step(np.asarray(u, dtype=float))
 
 
 def load(path: str) -> Result:

@@ -1,5 +1,5 @@
 # Type stubs of the bis Python module (see bis/__init__.py for the docs).
-from typing import Any, Dict, List
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -39,5 +39,23 @@ class Result:
     def __len__(self) -> int: ...
     def episode(self, i: int) -> Dict[str, Any]: ...
     def trace(self, i: int) -> Dict[str, Any]: ...
+
+Observation = Dict[str, Any]
+Info = Dict[str, Any]
+
+class Episode:
+    def __init__(self, robot: str, scenario: str, *,
+                 robot_params: Optional[Dict[str, Any]] = ...,
+                 estimation: str = ..., safety_score: str = ...,
+                 human: str = ..., scenario_index: int = ...,
+                 replication: int = ..., collision_penalty: float = ...,
+                 trace: bool = ...) -> None: ...
+    @property
+    def frame_count(self) -> int: ...
+    def reset(self, *, seed: Optional[int] = ...,
+              options: Optional[Dict[str, Any]] = ...
+              ) -> Tuple[Observation, Info]: ...
+    def step(self, u: Sequence[float]
+             ) -> Tuple[Optional[Observation], float, bool, bool, Info]: ...
 
 def load(path: str) -> Result: ...

@@ -1,7 +1,6 @@
-// The `bis._bis` extension: result files read by the host's own reader
-// (every format it reads, upgraded) and handed to Python as NumPy columns,
-// JSON for the nested messages, and trace arrays. bis/__init__.py builds
-// the public API (bis.load) on top.
+// bis.load's C++ side: result files read by the host's own reader (every
+// format it reads, upgraded) and handed to Python as NumPy columns, JSON for
+// the nested messages, and trace arrays.
 #include <google/protobuf/util/json_util.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -14,10 +13,9 @@
 #include <variant>
 #include <vector>
 
-#include "bis/plugin_abi.h"
 #include "export/result_table.h"
 #include "io/proto_io.h"
-#include "results/provenance.h"
+#include "module.h"
 #include "results/result_format.h"
 
 namespace py = pybind11;
@@ -236,17 +234,8 @@ class Result {
 };
 
 }  // namespace
-}  // namespace bis::python
 
-PYBIND11_MODULE(_bis, m) {
-  using bis::python::Result;
-  m.doc() = "The C++ side of the bis Python module (use bis.load).";
-  // The host's one-line file errors, as one Python exception type.
-  py::register_exception<bis::host::FileError>(m, "Error", PyExc_RuntimeError);
-  m.attr("version") = bis::host::platform_version();
-  m.attr("abi_version") =
-      std::to_string(BIS_ABI_MAJOR) + "." + std::to_string(BIS_ABI_MINOR);
-  m.attr("result_format") = bis::host::kResultFormatVersion;
+void bind_results(py::module_& m) {
   py::class_<Result>(m, "Result")
       .def(py::init<const std::string&>(), py::arg("path"))
       .def("table", &Result::table, py::arg("name"))
@@ -256,3 +245,5 @@ PYBIND11_MODULE(_bis, m) {
         return r.file().episodes_size();
       });
 }
+
+}  // namespace bis::python

@@ -36,7 +36,15 @@ double median(std::vector<double> v) {
 // Everything one episode keeps between frames.
 struct EpisodeStepper::State {
   State(const EpisodeRequest& req, Episode* episode);
-  void step();
+  // One frame is these three, in order (step()).
+  void prepare();
+  void control();
+  void complete();
+  void step() {
+    prepare();
+    control();
+    complete();
+  }
   void write_trace(const VecN& u_applied, int nearest, int critical);
   void finish();
 
@@ -169,7 +177,7 @@ EpisodeStepper::State::State(const EpisodeRequest& r, Episode* e)
   controller_us.reserve(frames);
 }
 
-void EpisodeStepper::State::step() {
+void EpisodeStepper::State::prepare() {
   // 1. Every entity's true state of this frame (and interactive goals).
   for (int k = 0; k < n; ++k) {
     if (entities[k]->begin_frame(t)) metrics.human_goal_reached();
@@ -218,11 +226,17 @@ void EpisodeStepper::State::step() {
                                   call.u0.data());
   prepare_call(robot, x_view, dt, call_pairs.data(), static_cast<uint32_t>(n),
                &call);
+}
+
+void EpisodeStepper::State::control() {
   const auto start = std::chrono::steady_clock::now();
   controller.compute_control(call.input, call.output);
   const auto stop = std::chrono::steady_clock::now();
   controller_us.push_back(
       std::chrono::duration<double, std::micro>(stop - start).count());
+}
+
+void EpisodeStepper::State::complete() {
   const VecN u_applied = robot.clip_control(call.u);
   const bool infeasible = call.output.solver_status == BIS_SOLVER_INFEASIBLE;
   metrics.add_control(call.output.intervened != 0, (call.u - call.u0).norm(),
@@ -324,6 +338,21 @@ EpisodeStepper::~EpisodeStepper() = default;
 int EpisodeStepper::frame() const { return state_->t; }
 int EpisodeStepper::frame_count() const { return state_->frames; }
 void EpisodeStepper::step() { state_->step(); }
+const bis_control_input& EpisodeStepper::prepare() {
+  state_->prepare();
+  return state_->call.input;
+}
+void EpisodeStepper::apply(const double* u) {
+  State& s = *state_;
+  // As a pass-through controller reports: no energy, the nearest pair.
+  for (int i = 0; i < s.nu; ++i) s.call.u[i] = u[i];
+  bis_control_output& out = s.call.output;
+  out.intervened = (s.call.u.array() != s.call.u0.array()).any() ? 1 : 0;
+  s.complete();
+}
+void EpisodeStepper::metrics_so_far(bis::v1::Metrics* out) const {
+  state_->metrics.fill(out, state_->counts_human_goals);
+}
 void EpisodeStepper::finish() { state_->finish(); }
 EpisodeStepper::ControlView EpisodeStepper::last_control() const {
   return {&state_->call.input, &state_->call.output, &state_->order};

@@ -95,6 +95,17 @@ class EpisodeStepper {
   /// estimation, the closest points, reference and safe control, metrics,
   /// and the step of the dynamics.
   void step();
+  /// The first half of step(): the entities' states, the robot's estimation,
+  /// the pairs and the reference control, up to the controller's input,
+  /// which is returned (valid until apply()). For a caller that chooses the
+  /// control itself (the Python episode API); apply() must follow.
+  const bis_control_input& prepare();
+  /// The second half of step() with `u` (control_dim values) as the control
+  /// in place of the controller's: clipping, metrics, trace and dynamics as
+  /// in step(). u counts as an intervention where it differs from u0.
+  void apply(const double* u);
+  /// The metrics of the frames so far, as finish() would write them.
+  void metrics_so_far(bis::v1::Metrics* out) const;
   /// Writes metrics and timing and marks the episode OK.
   void finish();
 
