@@ -99,6 +99,10 @@ assert bis.__file__.startswith(sys.argv[2]), bis.__file__
 assert len(r.episodes) == len(r) > 0
 " "$work/smoke.binpb" "$prefix/" > "$work/python.log" 2>&1 ||
   { cat "$work/python.log"; fail "import bis from the package failed"; }
+# A Python controller through the packaged bridge.
+[ $python -eq 0 ] || step "$work/python_run.log" "$bis" run \
+  --python="$source_dir/examples/python_controller/ssa.py:Ssa" \
+  --controller=py_ssa --robot=scara --out="$work/python_run.binpb"
 
 # A third-party plugin against the packaged SDK.
 step "$work/example_configure.log" cmake -S \
