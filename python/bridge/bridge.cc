@@ -59,13 +59,6 @@ py::object& namespace_type() {
   return *t;
 }
 
-void write_message(bis_message* m, const std::string& text) {
-  if (m == nullptr || m->text == nullptr || m->capacity == 0) return;
-  const size_t n = std::min(text.size(), m->capacity - 1);
-  std::memcpy(m->text, text.data(), n);
-  m->text[n] = '\0';
-}
-
 // "ValueError: message": the last line of the traceback, as the reason.
 std::string last_line(const py::error_already_set& e) {
   std::string what = e.what();
@@ -166,30 +159,21 @@ void read_output(const py::handle& r, const bis_control_input& in,
   }
 }
 
+// plugin.hpp's guard (bis::Error's status, anything else internal) around
+// a call made with the GIL, Python's errors turned into bis::Error.
 template <class F>
 bis_status guarded(bis_message* message, F&& f) noexcept {
-  try {
+  return bis::detail::guarded(message, [&] {
     py::gil_scoped_acquire gil;
     try {
       f();
-      return BIS_STATUS_OK;
     } catch (py::error_already_set& e) {
-      write_message(message, last_line(e));
-      return BIS_STATUS_INTERNAL;
+      throw bis::Error(BIS_STATUS_INTERNAL, last_line(e));
     } catch (const py::cast_error& e) {
-      write_message(message, std::string("bad return value: ") + e.what());
-      return BIS_STATUS_INVALID_ARGUMENT;
+      throw bis::Error(BIS_STATUS_INVALID_ARGUMENT,
+                       std::string("bad return value: ") + e.what());
     }
-  } catch (const bis::Error& e) {
-    write_message(message, e.what());
-    return e.status();
-  } catch (const std::exception& e) {
-    write_message(message, e.what());
-    return BIS_STATUS_INTERNAL;
-  } catch (...) {
-    write_message(message, "unknown exception");
-    return BIS_STATUS_INTERNAL;
-  }
+  });
 }
 
 template <int I>
