@@ -63,7 +63,8 @@ if(BIS_BUILD_HOST AND BIS_CLANGXX AND NOT BIS_FUZZ AND NOT BIS_SANITIZE)
 endif()
 
 # The Debian package, unpacked, and the CI template for plugin authors run
-# from it (tests/package/). Not in a sanitizer build: they test what is
+# from it (tests/package/); the package test also builds the out-of-tree
+# example (examples/custom_controller) against the packaged CMake files. Not in a sanitizer build: they test what is
 # packaged, which is a release build.
 if(BIS_BUILD_HOST AND NOT BIS_SANITIZE)
   add_test(NAME package.deb
@@ -76,12 +77,4 @@ if(BIS_BUILD_HOST AND NOT BIS_SANITIZE)
             ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(package.ci_template PROPERTIES TIMEOUT 600
                        LABELS package FIXTURES_REQUIRED bis_package)
-endif()
-
-# A third-party plugin project builds against the installed package and runs.
-if(BIS_BUILD_HOST)
-  add_test(NAME example.out_of_tree_plugin
-    COMMAND ${PROJECT_SOURCE_DIR}/tests/example/build_example.sh
-            ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(example.out_of_tree_plugin PROPERTIES TIMEOUT 300)
 endif()
