@@ -12,10 +12,10 @@
 
 #include "command.h"
 #include "results/provenance.h"
+#include "run/worker_pool.h"
 
 DECLARE_string(plugins);
 DECLARE_string(python);
-#include "run/worker_pool.h"
 
 namespace bis::tools {
 namespace {

@@ -73,7 +73,7 @@ def test_the_seed_and_the_observation(source_dir):
     seed = info["seed"]
     again, info2 = env.reset()
     assert info2["seed"] == seed and (again["x"] == obs["x"]).all()
-    other, info3 = env.reset(seed=seed + 1)
+    _, info3 = env.reset(seed=seed + 1)
     assert info3["seed"] == seed + 1
     env.step(obs["u0"])
     assert env.reset(seed=seed)[0]["x"].tolist() == obs["x"].tolist()
