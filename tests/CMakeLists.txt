@@ -19,6 +19,7 @@ endfunction()
 
 add_subdirectory(robots)
 add_subdirectory(controllers)
+add_subdirectory(sdk)
 if(BIS_BUILD_HOST)
   add_subdirectory(host)
 endif()

@@ -6,17 +6,21 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
       {"plugins", "list the loaded plugins with their parameters",
        "bis plugins [--format=text|json] [--plugins=lib.so,...]",
-       "tools/cmd_plugins.cc", "plugins,urdf,python,format", &run_plugins},
+       "tools/cmd_plugins.cc", "plugins,urdf,package_path,python,format",
+       &run_plugins},
       {"run", "run one robot model with one controller on scenarios",
        "bis run --scenario=FILE|DIR --robot=NAME --controller=NAME "
        "[--param name=value ...] [--trace] [--out=FILE]",
        "tools/cmd_run.cc",
-       "plugins,urdf,python,out,force,jobs,isolate,episode_timeout", &run_run},
+       "plugins,urdf,package_path,python,out,force,jobs,isolate,episode_"
+       "timeout",
+       &run_run},
       {"generate",
        "generate a scenario set (goals, obstacles and the humans' motion)",
        "bis generate --count=N --seconds=S --fps=F --seed=K [--humans=N] "
        "[--obstacles=M] --out=DIR",
-       "tools/cmd_generate.cc", "plugins,urdf,out,format", &run_generate},
+       "tools/cmd_generate.cc", "plugins,urdf,package_path,out,format",
+       &run_generate},
       {"import-original",
        "convert the original benchmark's recorded scenarios (data_K.json)",
        "bis import-original DIR --out=OUTDIR [--force]",
@@ -26,7 +30,8 @@ const std::vector<Command>& commands() {
        "[--resume] [--shard=i/N] [--isolate] [--episode_timeout=60s]; "
        "mpirun -np N bis sweep ... in a build with BIS_WITH_MPI",
        "tools/cmd_sweep.cc",
-       "plugins,urdf,python,out,force,jobs,experiment,isolate,episode_timeout",
+       "plugins,urdf,package_path,python,out,force,jobs,experiment,isolate,"
+       "episode_timeout",
        &run_sweep},
       {"merge", "join the partial results of bis sweep --shard i/N",
        "bis merge SHARD.binpb... --out=FILE.binpb [--force]",
@@ -38,16 +43,18 @@ const std::vector<Command>& commands() {
        "[--contender=FILE.experiment] [--contender_results=FILE,...] "
        "[--markdown=FILE] [--report=FILE|none] [--resamples=N] [--splits=N] "
        "[--jobs=N] [--force]",
-       "tools/cmd_leaderboard.cc", "plugins,urdf,force,jobs,experiment",
-       &run_leaderboard},
+       "tools/cmd_leaderboard.cc",
+       "plugins,urdf,package_path,force,jobs,experiment", &run_leaderboard},
       {"report", "an offline HTML page with the paper's figures for a result",
        "bis report RESULT --out=DIR [--scenarios=DIR] [--trace_robot=NAME] "
        "[--trace_methods=a,b] [--trace_scenario=NAME] [--force]",
-       "tools/cmd_report.cc", "plugins,urdf,out,force,scenarios", &run_report},
+       "tools/cmd_report.cc", "plugins,urdf,package_path,out,force,scenarios",
+       &run_report},
       {"replay", "an animated offline HTML view of one episode",
        "bis replay RESULT --episode=K|SCENARIO [--configuration=N|ID] "
        "--out=FILE.html [--scenarios=DIR] [--force]",
-       "tools/cmd_replay.cc", "plugins,urdf,out,force,scenarios", &run_replay},
+       "tools/cmd_replay.cc", "plugins,urdf,package_path,out,force,scenarios",
+       &run_replay},
       {"frontier",
        "trade-off points, frontiers, hybrid scores and areas of a result",
        "bis frontier RESULT [--format=text|json]", "tools/cmd_frontier.cc",

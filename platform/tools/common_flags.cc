@@ -13,6 +13,10 @@ DEFINE_string(urdf, "",
               "Comma-separated URDF files or folders of them: each file "
               "becomes the robot model named after it (my_arm.urdf: "
               "--robot=my_arm), beside the bundled ones");
+DEFINE_string(package_path, "",
+              "Colon-separated folders in which package://NAME/... paths of "
+              "robot descriptions are found (each holds NAME/); default: "
+              "ROS_PACKAGE_PATH");
 DEFINE_string(format, "",
               "Output format (plugins: text|json; generate: binary|text; "
               "export: csv|json)");

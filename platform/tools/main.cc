@@ -11,12 +11,14 @@
 #include <sstream>
 
 #include "command.h"
+#include "loader/plugin_registry.h"
 #include "results/provenance.h"
 #include "run/worker_pool.h"
 
 DECLARE_string(plugins);
 DECLARE_string(python);
 DECLARE_string(urdf);
+DECLARE_string(package_path);
 
 namespace bis::tools {
 namespace {
@@ -58,8 +60,8 @@ void print_help(const Command& command) {
   }
 }
 
-// --python=module:Class,...: the bridge library joins --plugins, and the
-// classes reach it (and every worker process) through the environment.
+// --python=module:Class,...: the bridge library joins --plugins; the classes
+// reach it through the libraries' configuration.
 bool use_python_bridge(const char* command) {
   namespace fs = std::filesystem;
   const fs::path exe(boost::dll::program_location().string());
@@ -73,7 +75,6 @@ bool use_python_bridge(const char* command) {
                  command, bridge.c_str());
     return false;
   }
-  ::setenv("BIS_PYTHON_CONTROLLERS", FLAGS_python.c_str(), 1);
   FLAGS_plugins += (FLAGS_plugins.empty() ? "" : ",") + bridge.string();
   return true;
 }
@@ -115,16 +116,60 @@ std::vector<std::string> take_repeated_flag(std::vector<std::string>* args,
   return values;
 }
 
+// The libraries' configuration (ABI 1.2) from --urdf, --python and
+// --package_path. BIS_URDF and ROS_PACKAGE_PATH are their defaults, and
+// --urdf adds to BIS_URDF; paths are made absolute, since workers and
+// libraries may resolve them elsewhere.
+void set_library_config_from_flags() {
+  auto absolute_list = [](const std::string& list, char sep) {
+    std::string out;
+    std::stringstream in(list);
+    for (std::string item; std::getline(in, item, sep);) {
+      const auto first = item.find_first_not_of(" \t");
+      if (first == std::string::npos) continue;
+      item = item.substr(first, item.find_last_not_of(" \t") - first + 1);
+      out += (out.empty() ? "" : std::string(1, sep)) +
+             std::filesystem::absolute(item).lexically_normal().string();
+    }
+    return out;
+  };
+  const char* env_urdf = std::getenv("BIS_URDF");
+  std::string urdf = env_urdf != nullptr ? env_urdf : "";
+  if (!FLAGS_urdf.empty()) urdf += (urdf.empty() ? "" : ",") + FLAGS_urdf;
+  const char* env_packages = std::getenv("ROS_PACKAGE_PATH");
+  const std::string packages =
+      !FLAGS_package_path.empty()
+          ? FLAGS_package_path
+          : (env_packages != nullptr ? env_packages : "");
+  bis::host::set_library_config(
+      {{BIS_CONFIG_URDF, absolute_list(urdf, ',')},
+       {BIS_CONFIG_PYTHON, FLAGS_python},
+       {BIS_CONFIG_PACKAGE_PATH, absolute_list(packages, ':')}});
+}
+
 }  // namespace bis::tools
 
 int main(int argc, char** argv) {
   using namespace bis::tools;
   // The hidden worker mode of isolated runs (run/worker_pool.h):
   // `bis __episode_worker --plugins=LIST`, tasks on fd 3, episodes on fd 4.
-  if (argc == 3 && !std::strcmp(argv[1], bis::host::kWorkerArgument) &&
-      !std::strncmp(argv[2], "--plugins=", 10))
-    return bis::host::worker_main(argv[2] + 10, bis::host::kWorkerTaskFd,
+  // `bis __episode_worker --plugins=LIST [--library_config=KEY=VALUE...]`.
+  if (argc >= 3 && !std::strcmp(argv[1], bis::host::kWorkerArgument) &&
+      !std::strncmp(argv[2], "--plugins=", 10)) {
+    bis::host::LibraryConfig config;
+    const size_t prefix = std::strlen(bis::host::kWorkerConfigArgument);
+    for (int i = 3; i < argc; ++i) {
+      const std::string a = argv[i];
+      const size_t eq = a.find('=', prefix);
+      if (a.compare(0, prefix, bis::host::kWorkerConfigArgument) != 0 ||
+          eq == std::string::npos)
+        return kExitUsage;
+      config.emplace_back(a.substr(prefix, eq - prefix), a.substr(eq + 1));
+    }
+    return bis::host::worker_main(argv[2] + 10, config,
+                                  bis::host::kWorkerTaskFd,
                                   bis::host::kWorkerEpisodeFd);
+  }
   for (int i = 0; i < argc; ++i) {
     if (i) g_command_line += " ";
     g_command_line += argv[i];
@@ -187,21 +232,7 @@ int main(int argc, char** argv) {
   gflags::ParseCommandLineNonHelpFlags(&gargc, &gptr, true);
   if (!FLAGS_python.empty() && !use_python_bridge(command->name))
     return kExitUsage;
-  // The URDF robot library reads BIS_URDF when it is loaded (here and in
-  // worker processes, which inherit it); paths are made absolute first.
-  if (!FLAGS_urdf.empty()) {
-    const char* before = std::getenv("BIS_URDF");  // kept, --urdf added
-    std::string paths = before != nullptr ? before : "";
-    std::stringstream in(FLAGS_urdf);
-    for (std::string item; std::getline(in, item, ',');) {
-      const auto first = item.find_first_not_of(" \t");
-      if (first == std::string::npos) continue;
-      item = item.substr(first, item.find_last_not_of(" \t") - first + 1);
-      paths += (paths.empty() ? "" : ",") +
-               std::filesystem::absolute(item).lexically_normal().string();
-    }
-    ::setenv("BIS_URDF", paths.c_str(), 1);
-  }
+  set_library_config_from_flags();
   std::vector<std::string> positional(gptr + 1, gptr + gargc);
   positional.insert(positional.end(), repeated.begin(), repeated.end());
   return command->run(positional);

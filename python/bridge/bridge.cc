@@ -1,9 +1,11 @@
 // bis_python_bridge: controllers written in Python as plugins of the C ABI.
-// `bis run|sweep --python=module:Class,...` loads this library with the
-// classes named in BIS_PYTHON_CONTROLLERS; it starts one interpreter per
-// process, imports each class and gives it a controller table built from
-// its attributes, so the host checks its parameters like any plugin's
-// (docs/design/python.md, step 3).
+// `bis run|sweep --python=module:Class,...` loads this library, whose
+// configuration (ABI 1.2's BIS_CONFIG_PYTHON) names the classes; it starts
+// one interpreter per process, imports each class and gives it a controller
+// table built from its attributes, so the host checks its parameters like
+// any plugin's (docs/design/python.md, step 3). Every Python source file the
+// classes loaded from outside the Python installation is declared as the
+// library's data, so an edited class is a different input.
 //
 // A class: `name` ([a-z0-9_]+), optional `version` and `summary`, `params`
 // (a dict name -> (default, min, max, doc), in declaration order), a
@@ -15,24 +17,26 @@
 #include <pybind11/embed.h>
 #include <pybind11/numpy.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <deque>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
 
+#include "bis/library.hpp"
 #include "bis/plugin.hpp"
 
 namespace py = pybind11;
 
 namespace {
 
-// The C ABI's create() carries no table pointer, so each class gets its own
-// trampoline instance; this many classes per process.
-constexpr int kMaxClasses = 16;
+// Classes one configuration may name.
+constexpr int kMaxClasses = 64;
 
 struct PyClass {
   std::string spec, name, version, summary;
@@ -40,18 +44,6 @@ struct PyClass {
   std::vector<bis_param_decl> decls;
   py::object cls;
 };
-
-struct Instance {
-  py::object controller;
-  py::object input;  // a types.SimpleNamespace refilled every frame
-};
-
-// Never destroyed: Python objects must not be released at exit, without
-// the GIL and possibly after the interpreter.
-std::vector<PyClass>& classes() {
-  static auto* c = new std::vector<PyClass>;
-  return *c;
-}
 
 py::object& namespace_type() {
   static auto* t =
@@ -86,45 +78,43 @@ py::array mat(const double* p, size_t rows, size_t cols) {
       {sizeof(double), static_cast<py::ssize_t>(rows * sizeof(double))});
 }
 
-void fill_input(const bis_control_input& in, py::object& ns) {
-  const size_t nx = in.state_dim, nu = in.control_dim;
-  ns.attr("dt") = in.dt;
-  ns.attr("x") = vec(in.x, nx);
-  ns.attr("u0") = vec(in.u0, nu);
-  ns.attr("f") = vec(in.f, nx);
-  ns.attr("g") = mat(in.g, nx, nu);
-  ns.attr("u_min") = vec(in.u_min, nu);
-  ns.attr("u_max") = vec(in.u_max, nu);
-  const bool has_metric =
-      in.struct_size >=
-          offsetof(bis_control_input, metric) + sizeof(in.metric) &&
-      in.metric != nullptr;
-  ns.attr("metric") =
-      has_metric ? py::object(mat(in.metric, nu, nu)) : py::object(py::none());
+void fill_input(const bis::ControlInput& in, py::object& ns) {
+  const size_t nx = in.state_dim(), nu = in.control_dim();
+  ns.attr("dt") = in.dt();
+  ns.attr("x") = vec(in.x.data(), nx);
+  ns.attr("u0") = vec(in.u0.data(), nu);
+  ns.attr("f") = vec(in.f.data(), nx);
+  ns.attr("g") = mat(in.g.data(), nx, nu);
+  ns.attr("u_min") = vec(in.u_min.data(), nu);
+  ns.attr("u_max") = vec(in.u_max.data(), nu);
+  ns.attr("metric") = in.has_metric()
+                          ? py::object(mat(in.metric().data(), nu, nu))
+                          : py::object(py::none());
   py::list pairs;
-  for (uint32_t i = 0; i < in.pair_count; ++i) {
-    const bis_obstacle_pair& p = in.pairs[i];
+  for (int i = 0; i < in.pair_count(); ++i) {
+    const bis::ObstaclePair p = in.pair(i);
     py::object o = namespace_type()();
-    o.attr("distance") = p.distance;
-    o.attr("distance_rate") = p.distance_rate;
-    o.attr("robot_point") = vec(p.robot_point, 3);
-    o.attr("robot_point_velocity") = vec(p.robot_point_velocity, 3);
-    o.attr("obstacle_point") = vec(p.obstacle_point, 3);
-    o.attr("obstacle_point_velocity") = vec(p.obstacle_point_velocity, 3);
+    o.attr("distance") = p.distance();
+    o.attr("distance_rate") = p.distance_rate();
+    o.attr("robot_point") = vec(p.robot_point().data(), 3);
+    o.attr("robot_point_velocity") = vec(p.robot_point_velocity().data(), 3);
+    o.attr("obstacle_point") = vec(p.obstacle_point().data(), 3);
+    o.attr("obstacle_point_velocity") =
+        vec(p.obstacle_point_velocity().data(), 3);
     o.attr("obstacle_point_acceleration") =
-        vec(p.obstacle_point_acceleration, 3);
-    o.attr("body") = p.body;
-    o.attr("jacobian") = mat(p.jacobian, 6, nx);
-    o.attr("obstacle_state") = vec(p.obstacle_state, p.obstacle_state_dim);
+        vec(p.obstacle_point_acceleration().data(), 3);
+    o.attr("body") = p.body();
+    o.attr("jacobian") = mat(p.jacobian().data(), 6, nx);
+    o.attr("obstacle_state") =
+        vec(p.obstacle_state().data(), p.obstacle_state().size());
     pairs.append(o);
   }
   ns.attr("pairs") = pairs;
 }
 
 // Copies a returned u (and the optional diagnostics) into the output.
-void read_output(const py::handle& r, const bis_control_input& in,
-                 bis_control_output* out) {
-  const size_t nu = in.control_dim;
+void read_output(const py::handle& r, bis::ControlOutput& out) {
+  const size_t nu = static_cast<size_t>(out.u.size());
   py::object u = py::reinterpret_borrow<py::object>(r);
   const bool is_dict = py::isinstance<py::dict>(r);
   if (is_dict) u = r["u"];
@@ -134,20 +124,23 @@ void read_output(const py::handle& r, const bis_control_input& in,
                      "compute_control returned u of shape " +
                          py::str(a.attr("shape")).cast<std::string>() +
                          ", expected (" + std::to_string(nu) + ",)");
-  std::memcpy(out->u, a.data(), nu * sizeof(double));
+  std::memcpy(out.u.data(), a.data(), nu * sizeof(double));
   if (!is_dict) return;
   const py::dict d = py::reinterpret_borrow<py::dict>(r);
-  if (d.contains("phi")) out->phi = d["phi"].cast<double>();
-  if (d.contains("lf_phi")) out->lf_phi = d["lf_phi"].cast<double>();
-  if (d.contains("slack")) out->slack = d["slack"].cast<double>();
+  if (d.contains("phi")) out.set_phi(d["phi"].cast<double>());
+  if (d.contains("lf_phi")) out.set_lf_phi(d["lf_phi"].cast<double>());
+  if (d.contains("slack")) out.set_slack(d["slack"].cast<double>());
   if (d.contains("critical_pair"))
-    out->critical_pair = d["critical_pair"].cast<uint32_t>();
+    out.set_critical_pair(
+        static_cast<int>(d["critical_pair"].cast<uint32_t>()));
   if (d.contains("intervened"))
-    out->intervened = d["intervened"].cast<bool>() ? 1 : 0;
+    out.set_intervened(d["intervened"].cast<bool>());
   if (d.contains("active_constraints"))
-    out->active_constraints = d["active_constraints"].cast<uint32_t>();
+    out.set_active_constraints(
+        static_cast<int>(d["active_constraints"].cast<uint32_t>()));
   if (d.contains("solver_status"))
-    out->solver_status = d["solver_status"].cast<int32_t>();
+    out.set_solver_status(
+        static_cast<bis::SolverStatus>(d["solver_status"].cast<int32_t>()));
   if (d.contains("lg_phi")) {
     auto g = py::array_t<double, py::array::c_style | py::array::forcecast>(
         d["lg_phi"]);
@@ -155,72 +148,58 @@ void read_output(const py::handle& r, const bis_control_input& in,
       throw bis::Error(BIS_STATUS_INVALID_ARGUMENT,
                        "compute_control returned lg_phi of another size "
                        "than u");
-    std::memcpy(out->lg_phi, g.data(), nu * sizeof(double));
+    std::memcpy(out.lg_phi.data(), g.data(), nu * sizeof(double));
   }
 }
 
-// plugin.hpp's guard (bis::Error's status, anything else internal) around
-// a call made with the GIL, Python's errors turned into bis::Error.
+// Runs f with the GIL, Python's errors turned into bis::Error (the SDK's
+// adapter reports them across the ABI).
 template <class F>
-bis_status guarded(bis_message* message, F&& f) noexcept {
-  return bis::detail::guarded(message, [&] {
-    py::gil_scoped_acquire gil;
-    try {
-      f();
-    } catch (py::error_already_set& e) {
-      throw bis::Error(BIS_STATUS_INTERNAL, last_line(e));
-    } catch (const py::cast_error& e) {
-      throw bis::Error(BIS_STATUS_INVALID_ARGUMENT,
-                       std::string("bad return value: ") + e.what());
-    }
-  });
-}
-
-template <int I>
-bis_status create(const bis_param_value* values, uint32_t count,
-                  void** instance, bis_message* message) noexcept {
-  return guarded(message, [&] {
-    const PyClass& c = classes().at(I);
-    const bis::Params params(
-        c.decls.data(), static_cast<uint32_t>(c.decls.size()), values, count);
-    py::dict kwargs;
-    for (const auto& d : c.decls) kwargs[py::str(d.name)] = params.real(d.name);
-    auto* self = new Instance;
-    try {
-      self->controller = c.cls(kwargs);
-      self->input = namespace_type()();
-    } catch (...) {
-      delete self;
-      throw;
-    }
-    *instance = self;
-  });
-}
-
-void destroy(void* instance) noexcept {
-  if (instance == nullptr) return;
+void with_gil(F&& f) {
   py::gil_scoped_acquire gil;
-  delete static_cast<Instance*>(instance);
+  try {
+    f();
+  } catch (py::error_already_set& e) {
+    throw bis::Error(BIS_STATUS_INTERNAL, last_line(e));
+  } catch (const py::cast_error& e) {
+    throw bis::Error(BIS_STATUS_INVALID_ARGUMENT,
+                     std::string("bad return value: ") + e.what());
+  }
 }
 
-bis_status compute_control(void* instance, const bis_control_input* in,
-                           bis_control_output* out,
-                           bis_message* message) noexcept {
-  return guarded(message, [&] {
-    if (in == nullptr || out == nullptr || out->u == nullptr)
-      throw bis::Error(BIS_STATUS_INVALID_ARGUMENT, "no input or output");
-    auto* self = static_cast<Instance*>(instance);
-    fill_input(*in, self->input);
-    const py::object r = self->controller.attr("compute_control")(self->input);
-    read_output(r, *in, out);
-  });
-}
+// One instance of a Python class, as an SDK controller made from its class.
+class PythonController {
+ public:
+  PythonController(const PyClass& c, const bis::Params& params) {
+    with_gil([&] {
+      py::dict kwargs;
+      for (const auto& d : c.decls)
+        kwargs[py::str(d.name)] = params.real(d.name);
+      controller_ = c.cls(kwargs);
+      input_ = namespace_type()();
+    });
+  }
+  ~PythonController() {
+    // Python objects are released with the GIL held.
+    py::gil_scoped_acquire gil;
+    controller_ = py::object();
+    input_ = py::object();
+  }
+  PythonController(const PythonController&) = delete;
+  PythonController& operator=(const PythonController&) = delete;
 
-template <int... I>
-constexpr std::array<decltype(&create<0>), sizeof...(I)> creators(
-    std::integer_sequence<int, I...>) {
-  return {&create<I>...};
-}
+  void compute_control(const bis::ControlInput& in, bis::ControlOutput& out) {
+    with_gil([&] {
+      fill_input(in, input_);
+      const py::object r = controller_.attr("compute_control")(input_);
+      read_output(r, out);
+    });
+  }
+
+ private:
+  py::object controller_;
+  py::object input_;  // a types.SimpleNamespace refilled every frame
+};
 
 // Libraries load with RTLD_LOCAL, which would hide libpython's symbols from
 // the extension modules Python imports (NumPy's): make them global.
@@ -275,87 +254,80 @@ PyClass import_class(const std::string& spec) {
                                       t[1].cast<double>(), t[2].cast<double>(),
                                       doc));
   }
-  if (c.decls.empty())
-    throw std::runtime_error("'" + spec +
-                             "': params: declare at least one parameter");
   return c;
 }
 
-struct Library {
-  std::vector<bis_controller_plugin> tables;
-  std::vector<const bis_plugin_info*> list;
-  bis_library table{};
-};
+// The Python source files loaded so far from outside the Python
+// installation (the standard library and the site folders): the user's
+// classes and what they import.
+std::vector<std::string> user_sources() {
+  const py::module_ sysconfig = py::module_::import("sysconfig");
+  const py::module_ site = py::module_::import("site");
+  std::vector<std::string> roots;
+  const py::dict paths = sysconfig.attr("get_paths")();
+  for (const char* key : {"stdlib", "platstdlib", "purelib", "platlib"})
+    if (paths.contains(key)) roots.push_back(text_of(paths[key]));
+  for (const auto& p : site.attr("getsitepackages")())
+    roots.push_back(text_of(p));
+  roots.push_back(text_of(site.attr("getusersitepackages")()));
+  const py::module_ os_path = py::module_::import("os.path");
+  std::vector<std::string> files;
+  const py::dict modules = py::module_::import("sys").attr("modules");
+  for (const auto& item : modules) {
+    const py::object file = py::getattr(item.second, "__file__", py::none());
+    if (!py::isinstance<py::str>(file)) continue;
+    std::string path = text_of(os_path.attr("realpath")(file));
+    if (path.size() < 3 || path.compare(path.size() - 3, 3, ".py") != 0)
+      continue;
+    bool installed = false;
+    for (std::string root : roots) {
+      root = text_of(os_path.attr("realpath")(root));
+      installed =
+          installed || path.compare(0, root.size() + 1, root + "/") == 0;
+    }
+    if (!installed) files.push_back(path);
+  }
+  std::sort(files.begin(), files.end());
+  files.erase(std::unique(files.begin(), files.end()), files.end());
+  return files;
+}
 
-const bis_library* build_library() {
-  const char* env = std::getenv("BIS_PYTHON_CONTROLLERS");
-  if (env == nullptr || *env == '\0') {
-    std::fprintf(stderr,
-                 "bis: python bridge: BIS_PYTHON_CONTROLLERS is "
-                 "empty (use --python=module:Class)\n");
-    return nullptr;
-  }
-  std::vector<std::string> specs;
-  for (const char* p = env; *p != '\0';) {
-    const char* end = std::strchr(p, ',');
-    const std::string s(p, end == nullptr ? std::strlen(p) : end - p);
-    if (!s.empty()) specs.push_back(s);
-    if (end == nullptr) break;
-    p = end + 1;
-  }
-  if (specs.size() > static_cast<size_t>(kMaxClasses)) {
-    std::fprintf(stderr, "bis: --python: at most %d classes, got %zu\n",
-                 kMaxClasses, specs.size());
-    return nullptr;
-  }
+std::unique_ptr<bis::LibraryBuilder> make_library(
+    const bis::LibraryConfig& config) {
+  const std::vector<std::string> specs = config.list(BIS_CONFIG_PYTHON);
+  if (specs.empty())
+    throw std::runtime_error(
+        "python bridge: no classes configured (use --python=module:Class)");
+  if (specs.size() > static_cast<size_t>(kMaxClasses))
+    throw std::runtime_error("--python: at most " +
+                             std::to_string(kMaxClasses) + " classes, got " +
+                             std::to_string(specs.size()));
   make_python_global();
   if (!Py_IsInitialized()) {
     py::initialize_interpreter();
     // The host calls from its own threads: each call takes the GIL.
     (void)PyEval_SaveThread();
   }
-  static auto* lib_storage = new Library;
-  Library& lib = *lib_storage;
-  static constexpr auto create_of =
-      creators(std::make_integer_sequence<int, kMaxClasses>());
+  auto lib = std::make_unique<bis::LibraryBuilder>();
   py::gil_scoped_acquire gil;
   try {
-    for (const auto& s : specs) classes().push_back(import_class(s));
+    for (const auto& s : specs) {
+      // Never destroyed: Python objects must not be released at exit,
+      // without the GIL and possibly after the interpreter.
+      const PyClass& c = *new PyClass(import_class(s));
+      bis::PluginSpec spec(c.name, c.version, c.summary);
+      for (const bis_param_decl& d : c.decls) spec.add_param(d);
+      lib->add_controller<PythonController>(std::move(spec), c);
+    }
+    for (const std::string& f : user_sources()) lib->add_data_file(f);
   } catch (py::error_already_set& e) {
-    std::fprintf(stderr, "bis: --python: %s\n", last_line(e).c_str());
-    return nullptr;
+    throw std::runtime_error("--python: " + last_line(e));
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "bis: --python: %s\n", e.what());
-    return nullptr;
+    throw std::runtime_error(std::string("--python: ") + e.what());
   }
-  lib.tables.resize(classes().size());
-  for (size_t i = 0; i < classes().size(); ++i) {
-    const PyClass& c = classes()[i];
-    bis_controller_plugin& t = lib.tables[i];
-    t.info = {BIS_ABI_MAJOR,
-              BIS_ABI_MINOR,
-              sizeof(bis_controller_plugin),
-              BIS_KIND_CONTROLLER,
-              c.name.c_str(),
-              c.version.c_str(),
-              c.summary.c_str(),
-              c.decls.data(),
-              static_cast<uint32_t>(c.decls.size()),
-              create_of[i],
-              &destroy};
-    t.compute_control = &compute_control;
-    lib.list.push_back(&t.info);
-  }
-  lib.table = {BIS_ABI_MAJOR, BIS_ABI_MINOR, sizeof(bis_library),
-               static_cast<uint32_t>(lib.list.size()), lib.list.data()};
-  return &lib.table;
+  return lib;
 }
 
 }  // namespace
 
-extern "C" BIS_PLUGIN_EXPORT const bis_library* bis_plugin_library() {
-  static std::once_flag once;
-  static const bis_library* library = nullptr;
-  std::call_once(once, [] { library = build_library(); });
-  return library;
-}
+BIS_PLUGIN_LIBRARY_CONFIGURED(make_library)

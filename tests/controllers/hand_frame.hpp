@@ -11,8 +11,7 @@
 namespace bis::testing {
 
 inline void build_hand_frame(ControlInputStorage& s, double obstacle_x) {
-  const Params params(robots::Ball2d::kParams,
-                      detail::param_count<robots::Ball2d>(), nullptr, 0);
+  const Params params(robots::Ball2d::kParams);
   const robots::Ball2d model(params);
   robots::Ball2d::State x(0, 0, 1, 0);
   fill_dynamics(model, x, robots::Ball2d::Control(1, 0.5), s);

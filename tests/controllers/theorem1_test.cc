@@ -52,7 +52,7 @@ typename Model::State random_state(Rng& rng, const Model& model) {
 
 template <class Model>
 void check_model(unsigned seed) {
-  const Params params(Model::kParams, detail::param_count<Model>(), nullptr, 0);
+  const Params params(Model::kParams);
   const Model model(params);
   Rng rng(seed);
   BranchCounts counts;

@@ -61,7 +61,7 @@ class MetricProbe {
   };
   explicit MetricProbe(const Params&) {}
   void compute_control(const ControlInput& in, ControlOutput& out) {
-    out.raw->phi = in.has_metric() ? 1.0 : 0.0;
+    out.set_phi(in.has_metric() ? 1.0 : 0.0);
     if (in.has_metric()) out.lg_phi = in.metric().diagonal();
   }
 };

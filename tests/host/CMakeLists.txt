@@ -19,6 +19,8 @@ function(bis_add_host_test name)
 endfunction()
 
 bis_add_host_test(host_loader_test SOURCES loader_test.cc)
+# ABI 1.2: older and later 1.x libraries, configured libraries.
+bis_add_host_test(host_abi_compat_test SOURCES abi_compat_test.cc)
 bis_add_host_test(host_params_test SOURCES params_test.cc)
 bis_add_host_test(host_metrics_test SOURCES metrics_test.cc)
 bis_add_host_test(host_estimation_test SOURCES kalman_filter_test.cc)

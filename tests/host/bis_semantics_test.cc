@@ -36,9 +36,9 @@ class Recorder {
   };
   explicit Recorder(const Params&) {}
   void compute_control(const ControlInput& in, ControlOutput&) {
-    const bis_obstacle_pair& p = *in.pair(0).raw;
-    g_seen.push_back({Vec3(p.obstacle_point), Vec3(p.obstacle_point_velocity),
-                      Vec3(p.obstacle_point_acceleration)});
+    const ObstaclePair p = in.pair(0);
+    g_seen.push_back({p.obstacle_point(), p.obstacle_point_velocity(),
+                      p.obstacle_point_acceleration()});
   }
 };
 

@@ -15,7 +15,7 @@ namespace {
 
 Scara make(bool quirk) {
   const bis_param_value v[] = {{"bis_velocity_quirk", quirk ? 1.0 : 0.0}};
-  return Scara(Params(Scara::kParams, detail::param_count<Scara>(), v, 1));
+  return Scara(Params(Scara::kParams, v, 1));
 }
 
 constexpr double kL1 = 4.5, kL2 = 4.5;

@@ -25,6 +25,7 @@ struct ControlInputStorage {
   std::vector<bis_obstacle_pair> pairs;
   /// The model's control metric (n_u x n_u); empty: the model declares none.
   Eigen::MatrixXd metric;
+  double length_scale = 1.0;  // the scenario's (ABI 1.2)
   bis_control_input raw{};
 
   ControlInputStorage(int state_dim, int control_dim)
@@ -76,6 +77,7 @@ struct ControlInputStorage {
     raw.pair_count = static_cast<uint32_t>(pairs.size());
     raw.pairs = pairs.data();
     raw.metric = metric.size() > 0 ? metric.data() : nullptr;
+    raw.length_scale = length_scale;
     return raw;
   }
 };

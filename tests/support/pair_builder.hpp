@@ -59,7 +59,7 @@ void fill_dynamics(const Model& model, const typename Model::State& x,
                    const typename Model::Control& u0,
                    ControlInputStorage& storage) {
   typename Model::State f, x_min, x_max;
-  typename detail::RobotTypes<Model>::InputMatrix g;
+  typename RobotTypes<Model::kStateDim, Model::kControlDim>::InputMatrix g;
   typename Model::Control u_min, u_max;
   model.dynamics(x, f, g);
   model.limits(x_min, x_max, u_min, u_max);
@@ -79,7 +79,7 @@ void add_model_pair(const Model& model, const typename Model::State& x,
                     ControlInputStorage& storage) {
   const ClosestPoint c = closest_robot_point(model, x, o);
   Vec3 velocity;
-  typename detail::RobotTypes<Model>::PointJacobian jac;
+  typename RobotTypes<Model::kStateDim, Model::kControlDim>::PointJacobian jac;
   model.point_jacobian(x, c.body, c.point, velocity, jac);
   bis_obstacle_pair& p =
       storage.add_pair(c.point, velocity, o, o_dot, o_ddot, jac);

@@ -63,7 +63,7 @@ namespace detail {
 
 // E = c - A(d) - w d_dot, with dA/dd = a_prime(d).
 template <class APrime>
-EnergyTerms energy_kernel(const bis_obstacle_pair& pair, double constant,
+EnergyTerms energy_kernel(const ObstaclePair& op, double constant,
                           double (*a_of_d)(double), APrime a_prime, double w,
                           const Eigen::Ref<const Eigen::VectorXd>& f,
                           const Eigen::Ref<const Eigen::MatrixXd>& g) {
@@ -71,7 +71,8 @@ EnergyTerms energy_kernel(const bis_obstacle_pair& pair, double constant,
   if (nx < 1 || nx > kMaxDim || g.rows() != nx || g.cols() > kMaxDim ||
       g.cols() < 1)
     throw Error(BIS_STATUS_INVALID_ARGUMENT, "energy: bad dimensions");
-  const ObstaclePair op{&pair};
+  if (!op.has_jacobian())
+    throw Error(BIS_STATUS_INVALID_ARGUMENT, "energy: pair without jacobian");
   const Vec3 p = op.robot_point() - op.obstacle_point();
   const Vec3 v = op.robot_point_velocity() - op.obstacle_point_velocity();
   const double d = p.norm();
@@ -89,7 +90,7 @@ EnergyTerms energy_kernel(const bis_obstacle_pair& pair, double constant,
   e.grad_c << de_dcr, de_dcrdot;
   e.obstacle_term = -de_dcr.dot(op.obstacle_point_velocity()) -
                     de_dcrdot.dot(op.obstacle_point_acceleration());
-  const ConstMatMap jac(pair.jacobian, 6, nx);
+  const ConstMatMap jac = op.jacobian();
   e.grad_x.resize(nx);
   e.grad_x.noalias() = jac.transpose() * e.grad_c;
   e.lf = e.grad_x.dot(f) + e.obstacle_term;
@@ -110,8 +111,9 @@ inline EnergyTerms safety_index(const bis_obstacle_pair& pair, double d_min,
                                 const Eigen::Ref<const Eigen::VectorXd>& f,
                                 const Eigen::Ref<const Eigen::MatrixXd>& g) {
   return detail::energy_kernel(
-      pair, d_min * d_min, +[](double d) { return d * d; },
-      [](double d) { return 2.0 * d; }, k, f, g);
+      ObstaclePair(pair, static_cast<int>(f.size())), d_min * d_min,
+      +[](double d) { return d * d; }, [](double d) { return 2.0 * d; }, k, f,
+      g);
 }
 
 /// The zeroing barrier h = d_min - d - t d_dot of one pair (as an energy:
@@ -122,8 +124,8 @@ inline EnergyTerms zeroing_barrier(const bis_obstacle_pair& pair, double d_min,
                                    const Eigen::Ref<const Eigen::VectorXd>& f,
                                    const Eigen::Ref<const Eigen::MatrixXd>& g) {
   return detail::energy_kernel(
-      pair, d_min, +[](double d) { return d; }, [](double) { return 1.0; }, t,
-      f, g);
+      ObstaclePair(pair, static_cast<int>(f.size())), d_min,
+      +[](double d) { return d; }, [](double) { return 1.0; }, t, f, g);
 }
 
 /// safety_index (gain = k) or zeroing_barrier (gain = t).
@@ -139,19 +141,31 @@ inline EnergyTerms energy(EnergyKind kind, const bis_obstacle_pair& pair,
 /// safety_index of pair i of a controller input.
 inline EnergyTerms safety_index(const ControlInput& in, int i, double d_min,
                                 double k) {
-  return safety_index(*in.pair(i).raw, d_min, k, in.f, in.g);
+  return detail::energy_kernel(
+      in.pair(i), d_min * d_min, +[](double d) { return d * d; },
+      [](double d) { return 2.0 * d; }, k, in.f, in.g);
 }
 
 /// zeroing_barrier of pair i of a controller input.
 inline EnergyTerms zeroing_barrier(const ControlInput& in, int i, double d_min,
                                    double t) {
-  return zeroing_barrier(*in.pair(i).raw, d_min, t, in.f, in.g);
+  return detail::energy_kernel(
+      in.pair(i), d_min, +[](double d) { return d; },
+      [](double) { return 1.0; }, t, in.f, in.g);
 }
 
 /// energy of pair i of a controller input.
 inline EnergyTerms energy(EnergyKind kind, const ControlInput& in, int i,
                           double d_min, double gain) {
-  return energy(kind, *in.pair(i).raw, d_min, gain, in.f, in.g);
+  return kind == EnergyKind::kSafetyIndex ? safety_index(in, i, d_min, gain)
+                                          : zeroing_barrier(in, i, d_min, gain);
+}
+
+/// Reports e, the energy of pair `pair`, as out's critical pair: phi, L_f
+/// phi, L_g phi and the slack xi of phi_dot <= xi.
+inline void report_energy(ControlOutput& out, int pair, const EnergyTerms& e,
+                          double slack = 0.0) {
+  out.set_energy(pair, e.value, e.lf, e.lg, slack);
 }
 
 }  // namespace bis

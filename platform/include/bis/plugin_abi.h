@@ -22,6 +22,13 @@
  * changes meaning; BIS_ABI_MINOR changes when a field is appended.
  * 1.1 appended bis_robot_plugin.control_metric and bis_control_input.metric;
  * both are optional, so 1.0 plugins and hosts keep working with 1.1 ones.
+ * 1.2 appended: the library configuration entry (BIS_CONFIGURED_ENTRY_SYMBOL)
+ * and a context-taking create at the end of every kind's table, so one
+ * library serves many models or classes; the data files a library declares
+ * it read (bis_library.data_files); the mesh body shape with its full pose
+ * (bis_robot_plugin.body_frames, body_mesh); the scenario's length scale in
+ * the controller and agent inputs; the robot and the other entities in the
+ * agent input. Every 1.2 field is optional for both sides.
  *
  * C++ plugins rarely use this header directly: bis/plugin.hpp builds these
  * tables from a plain class.
@@ -39,7 +46,21 @@ extern "C" {
 /** Major ABI version; the host refuses a library or plugin with another. */
 #define BIS_ABI_MAJOR 1u
 /** Minor ABI version, incremented when fields are appended. */
-#define BIS_ABI_MINOR 1u
+#define BIS_ABI_MINOR 2u
+
+/* Limits, declared once here: the host's loader refuses a plugin beyond
+ * them, and the SDK sizes its fixed-capacity types by them. */
+/** Largest state dimension n_x of a robot model. */
+#define BIS_MAX_STATE_DIM 16u
+/** Largest control dimension n_u of a robot model. */
+#define BIS_MAX_CONTROL_DIM 16u
+/** Most entities (humans and obstacles) of one world: the pairs of a
+ * controller's input, the neighbours of an agent's plus one. */
+#define BIS_MAX_PAIRS 32u
+/** Most half-space constraints of one projection (one per pair). */
+#define BIS_MAX_CONSTRAINTS 32u
+/** Most parameters one plugin declares. */
+#define BIS_MAX_PARAMS 64u
 
 /** Name of the one symbol every plugin library exports. */
 #define BIS_ENTRY_SYMBOL "bis_plugin_library"
@@ -48,6 +69,15 @@ extern "C" {
  * it reads, and one of them is unusable), the host prints the line it
  * returns. */
 #define BIS_ENTRY_ERROR_SYMBOL "bis_plugin_library_error"
+
+/** Name of an optional third symbol (since 1.2), a
+ * bis_library_configured_entry: when the library exports it, the host calls
+ * it instead of BIS_ENTRY_SYMBOL, with its configuration for libraries (the
+ * robot description files, Python classes and package paths the user named),
+ * so that a library can list its plugins from it. BIS_ENTRY_SYMBOL is still
+ * required: it is how a file is recognised as a bis library, and what a 1.0
+ * or 1.1 host calls. */
+#define BIS_CONFIGURED_ENTRY_SYMBOL "bis_plugin_library_configured"
 
 /** Exports the entry function from a library built with hidden visibility. */
 #if defined(_WIN32)
@@ -120,6 +150,19 @@ typedef struct bis_param_value {
   double value;     /**< encoded as its bis_param_type says */
 } bis_param_value;
 
+/** Since 1.2: the context-taking create every kind's table may end with.
+ * The host calls it, when the table is long enough to hold it and it is
+ * not NULL, in place of the head's create, passing the table's `context`:
+ * so one library serves many models or classes (one per description file,
+ * one per Python class) without an entry point per plugin. The head's
+ * create must still be set (a 1.0 or 1.1 host calls it); a plugin that needs
+ * its context may make it fail with a message naming ABI 1.2. */
+typedef bis_status (*bis_create_in_context_fn)(const void* context,
+                                               const bis_param_value* params,
+                                               uint32_t param_count,
+                                               void** instance,
+                                               bis_message* message);
+
 /** Common head of every plugin table. All strings and the params array are
  * the plugin's, and must stay valid while its library is loaded. */
 typedef struct bis_plugin_info {
@@ -148,6 +191,11 @@ typedef struct bis_plugin_info {
 #define BIS_SHAPE_SPHERE 0
 /** bis_body::shape: the points within radius of its segment. */
 #define BIS_SHAPE_CAPSULE 1
+/** bis_body::shape (since 1.2): a triangle mesh in the body's own frame
+ * (bis_robot_plugin::body_mesh), placed by its full pose
+ * (bis_robot_plugin::body_frames), inflated by radius. body_poses gives it
+ * the segment [o, o] at its frame's origin o. */
+#define BIS_SHAPE_MESH 2
 
 /** A robot model's dimensions, which size every other buffer of its calls. */
 typedef struct bis_robot_description {
@@ -172,6 +220,22 @@ typedef struct bis_segment {
   double a[3]; /**< first end, world coordinates (m) */
   double b[3]; /**< second end, world coordinates (m) */
 } bis_segment;
+
+/** The full pose of a body (since 1.2): p_world = rotation * p_body + origin.
+ */
+typedef struct bis_frame {
+  double rotation[9]; /**< body to world, 3 x 3 column-major, orthonormal */
+  double origin[3];   /**< the body frame's origin in the world (m) */
+} bis_frame;
+
+/** A body's triangle mesh (since 1.2), in the body's frame. The arrays are
+ * the plugin's, valid while the instance lives. */
+typedef struct bis_mesh {
+  uint32_t vertex_count;     /**< entries of vertices / 3, >= 3 */
+  const double* vertices;    /**< 3 x vertex_count, x y z per vertex (m) */
+  uint32_t triangle_count;   /**< entries of triangles / 3, >= 1 */
+  const uint32_t* triangles; /**< 3 x triangle_count vertex indices */
+} bis_mesh;
 
 /** The table of a robot model (kind BIS_KIND_ROBOT). Every function takes
  * the instance from create as self, reads and writes caller-owned buffers
@@ -226,6 +290,20 @@ typedef struct bis_robot_plugin {
    * end effector leave it NULL. */
   bis_status (*control_metric)(void* self, const double* x, double* metric,
                                bis_message* message);
+  /** Since 1.2, optional: the context passed to create_in_context. */
+  const void* context;
+  /** Since 1.2, optional: see bis_create_in_context_fn. */
+  bis_create_in_context_fn create_in_context;
+  /** Since 1.2, optional (required when a body is a BIS_SHAPE_MESH): the
+   * full pose of every body at x, body_count entries. For a sphere or a
+   * capsule the frame's origin is its segment's first point and the
+   * rotation's third column points along the segment. */
+  bis_status (*body_frames)(void* self, const double* x, bis_frame* frames,
+                            bis_message* message);
+  /** Since 1.2, optional (required when a body is a BIS_SHAPE_MESH): the
+   * mesh of body `body`, whose arrays stay valid while the instance lives. */
+  bis_status (*body_mesh)(void* self, uint32_t body, bis_mesh* mesh,
+                          bis_message* message);
 } bis_robot_plugin;
 
 /* ----------------------------------------------------------- controllers */
@@ -268,13 +346,18 @@ typedef struct bis_control_input {
   /* One pair per human or obstacle of the world (the closest points over
    * all robot bodies), nearest first: pairs[0] is the nearest. A controller
    * that reads only pairs[0] sees only the nearest entity. */
-  uint32_t pair_count; /**< >= 1, at most 32: one per human or obstacle */
+  uint32_t pair_count; /**< 1 to BIS_MAX_PAIRS: one per human or obstacle */
   /** pair_count pairs, nearest first (closest points over all bodies). */
   const bis_obstacle_pair* pairs;
   /** Since 1.1 (read it only when struct_size covers it): the robot model's
    * control_metric at x (n_u x n_u column-major), or NULL when the model
    * declares none. */
   const double* metric;
+  /** Since 1.2 (read it only when struct_size covers it; else 1): the
+   * scenario's length_scale, by which the benchmark's own lengths (goal
+   * tolerance, collision distance) are scaled; a method's length parameters
+   * are the experiment's, never scaled by the host. */
+  double length_scale;
 } bis_control_input;
 
 /** bis_control_output::solver_status: the method ran no solver. */
@@ -317,12 +400,33 @@ typedef struct bis_controller_plugin {
   bis_status (*compute_control)(void* self, const bis_control_input* input,
                                 bis_control_output* output,
                                 bis_message* message);
+  /** Since 1.2, optional: the context passed to create_in_context. */
+  const void* context;
+  /** Since 1.2, optional: see bis_create_in_context_fn. */
+  bis_create_in_context_fn create_in_context;
 } bis_controller_plugin;
 
 /* ---------------------------------------------------------------- agents */
 
+/** bis_neighbour::kind: another human. */
+#define BIS_NEIGHBOUR_HUMAN 0
+/** bis_neighbour::kind: a static or scripted obstacle. */
+#define BIS_NEIGHBOUR_OBSTACLE 1
+
+/** Another entity of the agent's world, as it truly is this frame. */
+typedef struct bis_neighbour {
+  double position[3]; /**< its centre (m) */
+  double velocity[3]; /**< its centre's velocity (m/s) */
+  /** Radius of the smallest sphere about position that holds its shape
+   * (0 for a point-like human), m. */
+  double radius;
+  int32_t kind; /**< BIS_NEIGHBOUR_* */
+} bis_neighbour;
+
 /** What an agent policy gets each frame: its ball agent's (a human's) state
- * and goal, from which it chooses an acceleration toward the goal. */
+ * and goal, from which it chooses an acceleration toward the goal; since
+ * 1.2 also the robot and the other entities, as they truly are (an agent
+ * is the world's, not the robot's: it sees no estimate). */
 typedef struct bis_agent_input {
   uint32_t struct_size;           /**< sizeof the host's struct */
   uint32_t dim;                   /**< 2 or 3 */
@@ -332,6 +436,22 @@ typedef struct bis_agent_input {
   const double* goal_position;    /**< dim entries (m) */
   const double* goal_velocity;    /**< dim entries (m/s) */
   const double* standard_normals; /**< dim draws of N(0, 1) from the episode */
+  /* Since 1.2: read them only when struct_size covers them. */
+  double length_scale;       /**< the scenario's length_scale (see the control
+                                input's) */
+  uint32_t frame;            /**< the frame's index, from 0 */
+  uint32_t robot_state_dim;  /**< n_x of the robot */
+  const double* robot_state; /**< the robot's true state, n_x */
+  uint32_t robot_body_count; /**< the robot's collision bodies */
+  const bis_body* robot_bodies;        /**< robot_body_count shapes */
+  const bis_segment* robot_body_poses; /**< their poses at robot_state */
+  /** The robot's true pair with this agent: c_r on the robot, c_o this
+   * agent's centre, their velocities and distance (jacobian and
+   * obstacle_state NULL). */
+  const bis_obstacle_pair* robot_pair;
+  /** The world's other entities, BIS_MAX_PAIRS - 1 at most. */
+  uint32_t neighbour_count;
+  const bis_neighbour* neighbours; /**< neighbour_count entries */
 } bis_agent_input;
 
 /** The table of an agent policy (kind BIS_KIND_AGENT). */
@@ -341,23 +461,82 @@ typedef struct bis_agent_plugin {
    * as the reference control of the agent's own safety controller. */
   bis_status (*act)(void* self, const bis_agent_input* input,
                     double* acceleration, bis_message* message);
+  /** Since 1.2, optional: the context passed to create_in_context. */
+  const void* context;
+  /** Since 1.2, optional: see bis_create_in_context_fn. */
+  bis_create_in_context_fn create_in_context;
 } bis_agent_plugin;
 
 /* ---------------------------------------------------------------- library */
 
+/** A data file a library read to make its plugins (since 1.2): a robot
+ * description, a mesh, a Python module, weights. The host folds each into
+ * the identity of the plugins it shaped, so that a result names the exact
+ * data it ran and an edited file is a different input. */
+typedef struct bis_data_file {
+  const char* path; /**< absolute path of the file */
+  /** "sha1:" and 40 lowercase hex digits of the bytes the library read, or
+   * NULL: the host hashes the file as it is now. */
+  const char* content_hash;
+  /** Name of the plugin the file shaped, or NULL: every plugin of the
+   * library. */
+  const char* plugin;
+} bis_data_file;
+
 /** What the entry function returns: the plugins of one library. */
 typedef struct bis_library {
-  uint32_t abi_major;    /**< BIS_ABI_MAJOR the library was built with */
-  uint32_t abi_minor;    /**< BIS_ABI_MINOR the library was built with */
-  uint32_t struct_size;  /**< sizeof(bis_library) */
+  uint32_t abi_major; /**< BIS_ABI_MAJOR the library was built with */
+  uint32_t abi_minor; /**< BIS_ABI_MINOR the library was built with */
+  /** sizeof(bis_library) as the library knows it: the host reads a field
+   * only when struct_size covers it, and accepts any size from 1.0's. */
+  uint32_t struct_size;
   uint32_t plugin_count; /**< entries in plugins */
   /** The head of each plugin's table (cast to its kind's table). */
   const bis_plugin_info* const* plugins;
+  /** Since 1.2: entries in data_files. */
+  uint32_t data_file_count;
+  /** Since 1.2: the files the library read (NULL when none). */
+  const bis_data_file* data_files;
 } bis_library;
 
 /** Type of the entry function, BIS_ENTRY_SYMBOL. The table it returns must
  * stay valid while the library is loaded. */
 typedef const bis_library* (*bis_library_entry)(void);
+
+/** One key of the host's configuration for libraries. */
+typedef struct bis_config_entry {
+  const char* key;   /**< one of the BIS_CONFIG_* keys, or another */
+  const char* value; /**< NUL-terminated; its format is the key's */
+} bis_config_entry;
+
+/** Key: robot descriptions, comma-separated absolute paths of URDF files and
+ * of folders of them (`--urdf`). */
+#define BIS_CONFIG_URDF "urdf"
+/** Key: Python controller classes, comma-separated module:Class or
+ * file.py:Class (`--python`). */
+#define BIS_CONFIG_PYTHON "python"
+/** Key: folders searched for package://NAME/... paths, colon-separated, each
+ * holding NAME/ (`--package_path`, by default ROS_PACKAGE_PATH). */
+#define BIS_CONFIG_PACKAGE_PATH "package_path"
+
+/** The host's configuration for libraries (since 1.2): the same for every
+ * library of a process; a library reads the keys it knows. Valid only
+ * during the call. */
+typedef struct bis_library_config {
+  uint32_t struct_size;            /**< sizeof the host's struct */
+  uint32_t abi_major;              /**< the host's BIS_ABI_MAJOR */
+  uint32_t abi_minor;              /**< the host's BIS_ABI_MINOR */
+  uint32_t entry_count;            /**< entries in entries */
+  const bis_config_entry* entries; /**< keys are unique */
+} bis_library_config;
+
+/** Type of the optional BIS_CONFIGURED_ENTRY_SYMBOL. The host may call it
+ * more than once in a process, with the same or another configuration;
+ * every table it returned must stay valid while the library is loaded.
+ * NULL: the configuration names something unusable (the library's
+ * BIS_ENTRY_ERROR_SYMBOL says what). */
+typedef const bis_library* (*bis_library_configured_entry)(
+    const bis_library_config* config);
 
 /** Type of the optional BIS_ENTRY_ERROR_SYMBOL: why the entry function
  * returned NULL, one line (valid while the library is loaded). */

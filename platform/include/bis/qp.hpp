@@ -43,7 +43,7 @@
 namespace bis {
 
 /// Most general half-spaces a_i . u <= b_i one problem may hold.
-inline constexpr int kMaxQpConstraints = 32;
+inline constexpr int kMaxQpConstraints = static_cast<int>(BIS_MAX_CONSTRAINTS);
 
 /// An n x n matrix with n <= kMaxDim (fixed capacity): the metric Q.
 using QpSquare =
@@ -558,6 +558,26 @@ inline KktResiduals kkt_residuals(const Eigen::Ref<const Eigen::VectorXd>& u0,
                                   const QpSolution& s) {
   const VecN none(0);
   return kkt_residuals(u0, a, b, none, none, s);
+}
+
+/// Applies a projection's solution to a controller's output: when optimal,
+/// u = s.u, the status kOptimal, intervened when a constraint is active and
+/// the active count; when infeasible, the status kInfeasible and u kept.
+/// Returns whether it was optimal; throws Error (numerical failure) for a
+/// solution that is neither (an invalid problem or no convergence).
+inline bool apply_solution(ControlOutput& out, const QpSolution& s) {
+  if (s.status == QpStatus::kInfeasible) {
+    out.set_solver_status(SolverStatus::kInfeasible);
+    return false;
+  }
+  if (s.status != QpStatus::kOptimal)
+    throw Error(BIS_STATUS_NUMERICAL_FAILURE,
+                "the projection has no solution (invalid or not converged)");
+  out.u = s.u;
+  out.set_solver_status(SolverStatus::kOptimal);
+  out.set_intervened(s.active_count > 0);
+  out.set_active_constraints(s.active_count);
+  return true;
 }
 
 }  // namespace bis

@@ -39,7 +39,11 @@ Instance::Instance(const Plugin& plugin, const ParamSet& params)
   message_.text = text_.data();
   message_.capacity = text_.size();
   const bis_status s =
-      plugin_.info->create(params.data(), params.size(), &handle_, &message_);
+      plugin_.create_in_context != nullptr
+          ? plugin_.create_in_context(plugin_.context, params.data(),
+                                      params.size(), &handle_, &message_)
+          : plugin_.info->create(params.data(), params.size(), &handle_,
+                                 &message_);
   if (s != BIS_STATUS_OK || handle_ == nullptr) {
     handle_ = nullptr;
     throw PluginCallError(std::string(kind_name(plugin_.kind())) + " '" +
@@ -65,11 +69,16 @@ RobotModel::RobotModel(const Plugin& plugin, const ParamSet& params)
     : Instance(plugin, params), api_(plugin.table<bis_robot_plugin>()) {
   check(api_.describe(handle_, &description_, message()), "describe");
   if (description_.state_dim == 0 || description_.control_dim == 0 ||
-      description_.state_dim > 64 || description_.control_dim > 64 ||
+      description_.state_dim > BIS_MAX_STATE_DIM ||
+      description_.control_dim > BIS_MAX_CONTROL_DIM ||
       (description_.workspace_dim != 2 && description_.workspace_dim != 3) ||
       description_.body_count == 0)
-    throw PluginCallError("robot '" + std::string(plugin.name()) +
-                          "' describe returned an invalid description");
+    throw PluginCallError(
+        "robot '" + std::string(plugin.name()) +
+        "' describe returned an invalid description (expected n_x in 1.." +
+        std::to_string(BIS_MAX_STATE_DIM) + ", n_u in 1.." +
+        std::to_string(BIS_MAX_CONTROL_DIM) +
+        ", workspace 2 or 3, at least one body)");
   // Fields beyond struct_size are absent (a 1.0 table ends before it).
   has_control_metric_ = plugin.info->struct_size >=
                             offsetof(bis_robot_plugin, control_metric) +

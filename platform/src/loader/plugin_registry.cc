@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <sstream>
+#include <type_traits>
 
 #include "loader/content_hash.h"
 #include "loader/nearest_name.h"
@@ -39,6 +40,77 @@ uint32_t minimum_size(bis_kind kind) {
   }
 }
 
+// Whether a table of struct_size bytes holds the field that ends at `end`.
+bool covers(uint32_t struct_size, size_t end) { return struct_size >= end; }
+
+// The context-taking create of a 1.2 table, when it has one (a plugin of an
+// older table, or one that leaves it NULL, is made by the head's create).
+void context_create(const bis_plugin_info& info, const void** context,
+                    bis_create_in_context_fn* create) {
+  *context = nullptr;
+  *create = nullptr;
+  auto take = [&](const auto& table) {
+    using Table = std::decay_t<decltype(table)>;
+    if (covers(info.struct_size, offsetof(Table, create_in_context) +
+                                     sizeof(table.create_in_context))) {
+      *context = table.context;
+      *create = table.create_in_context;
+    }
+  };
+  switch (info.kind) {
+    case BIS_KIND_ROBOT:
+      take(*reinterpret_cast<const bis_robot_plugin*>(&info));
+      break;
+    case BIS_KIND_CONTROLLER:
+      take(*reinterpret_cast<const bis_controller_plugin*>(&info));
+      break;
+    case BIS_KIND_AGENT:
+      take(*reinterpret_cast<const bis_agent_plugin*>(&info));
+      break;
+    default:
+      break;
+  }
+  if (*create == nullptr) *context = nullptr;
+}
+
+// The library's declared data files (ABI 1.2), each with its hash: the one
+// the library gives, else the file's own.
+std::vector<std::pair<std::string, DataFile>> declared_files(
+    const std::filesystem::path& file, const bis_library& lib) {
+  std::vector<std::pair<std::string, DataFile>> out;
+  if (!covers(lib.struct_size,
+              offsetof(bis_library, data_files) + sizeof(lib.data_files)) ||
+      lib.data_file_count == 0)
+    return out;
+  if (lib.data_files == nullptr)
+    throw LoadError(describe(file) + ": declares " +
+                    std::to_string(lib.data_file_count) +
+                    " data files but gives no table");
+  for (uint32_t i = 0; i < lib.data_file_count; ++i) {
+    const bis_data_file& f = lib.data_files[i];
+    const std::string where =
+        describe(file) + ": data file " + std::to_string(i);
+    if (f.path == nullptr || *f.path == '\0')
+      throw LoadError(where + " has no path");
+    DataFile d{f.path, f.content_hash ? f.content_hash : ""};
+    if (d.content_hash.empty()) {
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(d.path, ec))
+        throw LoadError(where + " (" + d.path +
+                        "): not a regular file to hash");
+      d.content_hash = content_hash(d.path);
+    } else if (d.content_hash.size() != 45 ||
+               d.content_hash.compare(0, 5, "sha1:") != 0 ||
+               d.content_hash.find_first_not_of("0123456789abcdef", 5) !=
+                   std::string::npos) {
+      throw LoadError(where + " (" + d.path +
+                      "): content_hash is not sha1:<40 lowercase hex digits>");
+    }
+    out.emplace_back(f.plugin ? f.plugin : "", std::move(d));
+  }
+  return out;
+}
+
 bool valid_name(const char* name) {
   if (name == nullptr || *name == '\0') return false;
   for (const char* c = name; *c; ++c) {
@@ -64,6 +136,11 @@ bool functions_present(const bis_plugin_info& info) {
 
 void check_params(const std::filesystem::path& file,
                   const bis_plugin_info& info) {
+  if (info.param_count > BIS_MAX_PARAMS)
+    throw LoadError(describe(file) + ": plugin '" + info.name + "' declares " +
+                    std::to_string(info.param_count) +
+                    " parameters, more than BIS_MAX_PARAMS (" +
+                    std::to_string(BIS_MAX_PARAMS) + ")");
   if (info.param_count > 0 && info.params == nullptr)
     throw LoadError(describe(file) + ": plugin '" + info.name +
                     "' declares parameters but gives no table");
@@ -121,7 +198,24 @@ std::string_view kind_name(bis_kind kind) {
   }
 }
 
-void PluginRegistry::load_directory(const std::filesystem::path& dir) {
+namespace {
+LibraryConfig& config_storage() {
+  static LibraryConfig config;
+  return config;
+}
+}  // namespace
+
+void set_library_config(LibraryConfig config) {
+  LibraryConfig kept;
+  for (auto& [key, value] : config)
+    if (!value.empty()) kept.emplace_back(std::move(key), std::move(value));
+  config_storage() = std::move(kept);
+}
+
+const LibraryConfig& library_config() { return config_storage(); }
+
+void PluginRegistry::load_directory(const std::filesystem::path& dir,
+                                    const LibraryConfig& config) {
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec))
     throw LoadError(describe(dir) + ": plugin folder not found");
@@ -132,10 +226,11 @@ void PluginRegistry::load_directory(const std::filesystem::path& dir) {
       files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
-  for (const auto& f : files) load_library(f);
+  for (const auto& f : files) load_library(f, config);
 }
 
-void PluginRegistry::load_library(const std::filesystem::path& file) {
+void PluginRegistry::load_library(const std::filesystem::path& file,
+                                  const LibraryConfig& config) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     throw LoadError(describe(file) + ": no such plugin file");
@@ -156,8 +251,21 @@ void PluginRegistry::load_library(const std::filesystem::path& file) {
   if (!library->has(BIS_ENTRY_SYMBOL))
     throw LoadError(describe(file) + ": missing entry symbol '" +
                     BIS_ENTRY_SYMBOL + "' (not a bis plugin library?)");
-  auto entry = library->get<const bis_library*()>(BIS_ENTRY_SYMBOL);
-  const bis_library* lib = entry();
+  const bis_library* lib = nullptr;
+  if (library->has(BIS_CONFIGURED_ENTRY_SYMBOL)) {
+    // ABI 1.2: the library lists its plugins from the host's configuration.
+    std::vector<bis_config_entry> entries;
+    for (const auto& [key, value] : config)
+      entries.push_back({key.c_str(), value.c_str()});
+    const bis_library_config c{sizeof(bis_library_config), BIS_ABI_MAJOR,
+                               BIS_ABI_MINOR,
+                               static_cast<uint32_t>(entries.size()),
+                               entries.empty() ? nullptr : entries.data()};
+    lib = library->get<const bis_library*(const bis_library_config*)>(
+        BIS_CONFIGURED_ENTRY_SYMBOL)(&c);
+  } else {
+    lib = library->get<const bis_library*()>(BIS_ENTRY_SYMBOL)();
+  }
   if (lib == nullptr) {
     // A library that reads description files says which one failed.
     if (library->has(BIS_ENTRY_ERROR_SYMBOL)) {
@@ -177,11 +285,16 @@ void PluginRegistry::load_library(const std::filesystem::path& file) {
         << BIS_ABI_MINOR;
     throw LoadError(msg.str());
   }
-  if (lib->struct_size < sizeof(bis_library) || lib->plugins == nullptr)
+  // 1.0's size is the least: fields appended since are read only when the
+  // library's struct_size covers them.
+  constexpr uint32_t kLibrary10 =
+      offsetof(bis_library, plugins) + sizeof(bis_library::plugins);
+  if (lib->struct_size < kLibrary10 || lib->plugins == nullptr)
     throw LoadError(describe(file) + ": library table too small (" +
-                    std::to_string(lib->struct_size) + " bytes, expected >= " +
-                    std::to_string(sizeof(bis_library)) + ")");
+                    std::to_string(lib->struct_size) +
+                    " bytes, expected >= " + std::to_string(kLibrary10) + ")");
   const std::string hash = content_hash(file);
+  const auto files = declared_files(file, *lib);
   std::vector<Plugin> loaded;
   for (uint32_t i = 0; i < lib->plugin_count; ++i) {
     const bis_plugin_info* info = lib->plugins[i];
@@ -217,8 +330,22 @@ void PluginRegistry::load_library(const std::filesystem::path& file) {
       throw LoadError(who + " duplicates the name of a plugin already loaded" +
                       (first ? " from " + describe(first->path) : ""));
     }
-    loaded.push_back(
-        Plugin{info, library, std::filesystem::absolute(file), hash});
+    Plugin plugin{info, library, std::filesystem::absolute(file), hash, {}};
+    for (const auto& [owner, data] : files)
+      if (owner.empty() || owner == info->name)
+        plugin.data_files.push_back(data);
+    context_create(*info, &plugin.context, &plugin.create_in_context);
+    loaded.push_back(std::move(plugin));
+  }
+  for (const auto& [owner, data] : files) {
+    const bool known =
+        owner.empty() ||
+        std::any_of(loaded.begin(), loaded.end(),
+                    [&](const Plugin& p) { return p.name() == owner; });
+    if (!known)
+      throw LoadError(describe(file) + ": data file " + data.path +
+                      " names plugin '" + printable(owner) +
+                      "', which the library does not hold");
   }
   plugins_.insert(plugins_.end(), loaded.begin(), loaded.end());
 }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "bis/plugin_abi.h"
@@ -24,6 +25,12 @@ class LoadError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A data file a library declared it read (ABI 1.2).
+struct DataFile {
+  std::string path;
+  std::string content_hash;  // "sha1:<hex>"
+};
+
 /// One plugin of a loaded library. Copies share the library, which stays
 /// loaded while any copy (or any instance made from it) lives.
 struct Plugin {
@@ -31,6 +38,12 @@ struct Plugin {
   std::shared_ptr<boost::dll::shared_library> library;
   std::filesystem::path path;
   std::string content_hash;  // "sha1:<hex>" of the library file
+  /// The data files its library read for it (or for all its plugins).
+  std::vector<DataFile> data_files;
+  /// ABI 1.2: the table's create_in_context and its context, or nullptr:
+  /// the head's create makes instances.
+  const void* context = nullptr;
+  bis_create_in_context_fn create_in_context = nullptr;
 
   std::string_view name() const { return info->name; }
   bis_kind kind() const { return info->kind; }
@@ -40,6 +53,18 @@ struct Plugin {
   }
 };
 
+/// The configuration the host gives every library (ABI 1.2's
+/// bis_library_config): key and value pairs, keys unique (BIS_CONFIG_*).
+using LibraryConfig = std::vector<std::pair<std::string, std::string>>;
+
+/// Sets the configuration load_plugins gives libraries from now on in this
+/// process (the bis command sets it from --urdf, --python and
+/// --package_path; its worker processes from their arguments). Empty values
+/// are dropped.
+void set_library_config(LibraryConfig config);
+/// The configuration load_plugins gives libraries.
+const LibraryConfig& library_config();
+
 /// Human-readable name of a plugin kind ("robot", "controller", "agent").
 std::string_view kind_name(bis_kind kind);
 
@@ -47,10 +72,13 @@ std::string_view kind_name(bis_kind kind);
 /// by the user. Loading validates every table before anything is used.
 class PluginRegistry {
  public:
-  /// Loads every library (*.so) in `dir`, in name order.
-  void load_directory(const std::filesystem::path& dir);
+  /// Loads every library (*.so) in `dir`, in name order, with config.
+  void load_directory(const std::filesystem::path& dir,
+                      const LibraryConfig& config = library_config());
   /// Loads one library and validates it; throws LoadError naming the file.
-  void load_library(const std::filesystem::path& file);
+  /// A library with the configured entry (ABI 1.2) gets `config`.
+  void load_library(const std::filesystem::path& file,
+                    const LibraryConfig& config = library_config());
   /// The plugin called `name`, or nullptr.
   const Plugin* find(std::string_view name) const;
   /// The plugin called `name` of `kind`; throws LoadError suggesting the

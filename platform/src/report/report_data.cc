@@ -290,6 +290,7 @@ PhaseField phase_field(const ConfigSpec& config, double dt, double d_max,
       in.u_max = robot.u_max().data();
       in.pair_count = 1;
       in.pairs = &pair.pair;
+      in.length_scale = 1.0;  // the field is drawn in the paper's lengths
       // As prepare_call does: the model's metric at x, or none.
       in.metric = nullptr;
       if (robot.has_control_metric()) {

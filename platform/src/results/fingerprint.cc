@@ -18,15 +18,23 @@ std::string input_fingerprint(const std::filesystem::path& experiment,
   for (const auto& s : plan.scenarios)
     text += "\nscenario " + content_hash(s.path);
   std::set<std::string> plugins;
+  // A plugin is its library and the data files its library read for it
+  // (ABI 1.2: a URDF robot's description, a Python class's modules).
+  auto identity = [](const Plugin& p) {
+    std::string id = p.content_hash;
+    for (const DataFile& f : p.data_files)
+      id += " " + f.content_hash + ":" + f.path;
+    return id;
+  };
   for (const auto& c : plan.configs) {
     // A robot's version names what it was read from besides its library
     // (a URDF robot's carries its file's hash).
-    plugins.insert(c.robot->content_hash + " " + c.robot->info->version);
-    plugins.insert(c.controller->content_hash);
+    plugins.insert(identity(*c.robot) + " " + c.robot->info->version);
+    plugins.insert(identity(*c.controller));
   }
   for (const Plugin* p : {plan.human.planar_model, plan.human.spatial_model,
                           plan.human.policy, plan.human.controller}) {
-    if (p != nullptr) plugins.insert(p->content_hash);
+    if (p != nullptr) plugins.insert(identity(*p));
   }
   for (const auto& h : plugins) text += "\nplugin " + h;
   return content_hash_of_text(text);

@@ -40,6 +40,11 @@ void fill_provenance(bis::v1::Provenance* out,
     info->set_kind(std::string(kind_name(p->kind())));
     info->set_library(p->path.string());
     info->set_content_hash(p->content_hash);
+    for (const DataFile& f : p->data_files) {
+      auto* d = info->add_data_files();
+      d->set_path(f.path);
+      d->set_content_hash(f.content_hash);
+    }
   }
   char host[256] = {0};
   if (::gethostname(host, sizeof(host) - 1) == 0) out->set_host(host);

@@ -128,9 +128,16 @@ void spawn(Worker* w, const ExecuteOptions& options, const std::string& plan) {
   posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);
   const std::string binary = options.worker_binary.string();
   const std::string plugins = "--plugins=" + options.plugins;
+  // The libraries' configuration (ABI 1.2) travels as arguments, so a
+  // worker lists the same plugins as its parent.
+  std::vector<std::string> config;
+  for (const auto& [key, value] : library_config())
+    config.push_back(std::string(kWorkerConfigArgument) + key + "=" + value);
   std::vector<char*> argv = {const_cast<char*>(binary.c_str()),
                              const_cast<char*>(kWorkerArgument),
-                             const_cast<char*>(plugins.c_str()), nullptr};
+                             const_cast<char*>(plugins.c_str())};
+  for (std::string& c : config) argv.push_back(c.data());
+  argv.push_back(nullptr);
   pid_t pid = -1;
   const int rc = ::posix_spawn(&pid, binary.c_str(), &actions, nullptr,
                                argv.data(), environ);
@@ -332,8 +339,10 @@ void run_isolated(const RunPlan& plan, const std::vector<size_t>& todo,
   ::sigaction(SIGPIPE, &old, nullptr);
 }
 
-int worker_main(const std::string& plugins, int in_fd, int out_fd) {
+int worker_main(const std::string& plugins, const LibraryConfig& config,
+                int in_fd, int out_fd) {
   try {
+    set_library_config(config);
     const PluginRegistry registry = load_plugins(plugins);
     std::string blob;
     if (!read_frame(in_fd, &blob)) return 0;

@@ -19,6 +19,9 @@ namespace bis::host {
 
 /// The argument that starts the `bis` binary as an episode worker.
 inline constexpr const char* kWorkerArgument = "__episode_worker";
+/// Prefix of a worker's argument key=value: one key of the libraries'
+/// configuration (loader/plugin_registry.h).
+inline constexpr const char* kWorkerConfigArgument = "--library_config=";
 /// The worker's descriptors: tasks in, episodes out.
 inline constexpr int kWorkerTaskFd = 3;
 inline constexpr int kWorkerEpisodeFd = 4;
@@ -35,7 +38,8 @@ void run_isolated(const RunPlan& plan, const std::vector<size_t>& todo,
 /// The worker's side: reads the plan and tasks from `in_fd`, writes
 /// episodes to `out_fd`, returns the process exit code (0 at end of input).
 /// `plugins` is the --plugins list the parent loaded.
-int worker_main(const std::string& plugins, int in_fd, int out_fd);
+int worker_main(const std::string& plugins, const LibraryConfig& config,
+                int in_fd, int out_fd);
 
 /// "SIGSEGV" for 11, and so on ("signal N" for unknown numbers).
 std::string signal_name(int signal);

@@ -209,6 +209,11 @@ void SimAgent::apply(const VecN& u, RandomStream& rng, double control_sigma) {
   model_.project_state(x_.data());
 }
 
+void SimAgent::body_poses(const VecN& x, std::vector<bis_segment>* poses) {
+  poses->resize(bodies_.size());
+  model_.body_poses(x.data(), poses->data());
+}
+
 int SimAgent::add_obstacle(const ObstacleShape& shape) {
   queries_.emplace_back(bodies_, poses_, shape);
   return static_cast<int>(queries_.size()) - 1;

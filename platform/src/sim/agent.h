@@ -104,6 +104,11 @@ class SimAgent {
   const VecN& u_min() const { return u_min_; }
   const VecN& u_max() const { return u_max_; }
   GoalTracker& goals() { return goals_; }
+  /// The model's collision bodies.
+  const std::vector<bis_body>& bodies() const { return bodies_; }
+  /// The bodies' poses at x, in poses (body_count entries; no allocation
+  /// once sized).
+  void body_poses(const VecN& x, std::vector<bis_segment>* poses);
 
  private:
   void clip_state(VecN* x) const;

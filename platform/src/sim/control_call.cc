@@ -22,6 +22,7 @@ void prepare_call(SimAgent& agent, const VecN& x_view, double dt,
   in.u_max = agent.u_max().data();
   in.pair_count = count;
   in.pairs = pairs;
+  in.length_scale = call->length_scale;
   // At the same x as f and g: the controller weighs u - u0 where it
   // linearises.
   if (agent.has_control_metric()) {

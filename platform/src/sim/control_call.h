@@ -16,6 +16,8 @@ struct ControlCall {
   VecN u0, f, u, lg;
   MatN g;
   MatN metric;  // the model's control metric, when it declares one
+  /// The scenario's length_scale (1 when unset), told to the controller.
+  double length_scale = 1.0;
   bis_control_input input{};
   bis_control_output output{};
 };

@@ -83,6 +83,10 @@ struct EpisodeStepper::State {
   std::vector<int> order;
   std::vector<bis_obstacle_pair> call_pairs;
   ControlCall call;
+  // Whether an entity decides (an interactive human), and the robot's body
+  // poses it is told.
+  bool has_deciders = false;
+  std::vector<bis_segment> robot_poses;
   bool have_scored_pairs = false;
   Vec3 ee_p, ee_v;
   int t = 0;
@@ -140,6 +144,10 @@ EpisodeStepper::State::State(const EpisodeRequest& r, Episode* e)
   robot.goals() = GoalTracker(&require_robot(sc).goals(), planar);
   entities = make_entities({&req, &opt, planar, dt, sigma_m, sigma_u, &rng});
   n = static_cast<int>(entities.size());
+  call.length_scale = sc.length_scale() == 0 ? 1.0 : sc.length_scale();
+  for (const auto& en : entities)
+    has_deciders = has_deciders ||
+                   en->kind() == bis::v1::EntityResult::INTERACTIVE_HUMAN;
   if (n == 0)
     throw std::invalid_argument(
         "scenario needs at least one HUMAN agent or one obstacle");
@@ -248,7 +256,12 @@ void EpisodeStepper::State::complete() {
   ++critical_frames[critical];
 
   // 5. Interactive humans decide on the true world.
-  for (int k = 0; k < n; ++k) entities[k]->decide(entities, true_pairs);
+  if (has_deciders) {
+    robot.body_poses(robot.state(), &robot_poses);
+    const RobotTruth truth{&robot.state(), &robot.bodies(), &robot_poses,
+                           call.length_scale, t};
+    for (int k = 0; k < n; ++k) entities[k]->decide(entities, true_pairs, truth);
+  }
 
   if (trace) {
     int nearest = 0;

@@ -245,8 +245,8 @@ class InteractiveHuman : public Human {
     return view;
   }
 
-  void decide(const Entities& all,
-              const std::vector<PairRecord>& robot_pairs) override {
+  void decide(const Entities& all, const std::vector<PairRecord>& robot_pairs,
+              const RobotTruth& robot_truth) override {
     // The human reacts to the true world: the robot's current closest point
     // and every other entity's centre, nearest first.
     const bis_obstacle_pair& robot = robot_pairs[self_].pair;
@@ -267,19 +267,54 @@ class InteractiveHuman : public Human {
     Vec3 normals;
     for (int i = 0; i < 3; ++i) normals[i] = rng_->normal(1.0);
     const int dim = planar_ ? 2 : 3;
-    bis_agent_input ain{sizeof(bis_agent_input),
-                        static_cast<uint32_t>(dim),
-                        dt_,
-                        truth_.position.data(),
-                        truth_.velocity.data(),
-                        gp.data(),
-                        gv.data(),
-                        normals.data()};
+    // ABI 1.2: the robot and the others as they truly are.
+    neighbours_.clear();
+    for (size_t k = 0; k < all.size(); ++k) {
+      if (static_cast<int>(k) == self_) continue;
+      const WorldEntity& e = *all[k];
+      bis_neighbour nb{};
+      for (int i = 0; i < 3; ++i) {
+        nb.position[i] = e.truth().position[i];
+        nb.velocity[i] = e.truth().velocity[i];
+      }
+      nb.radius = e.bounding_radius();
+      nb.kind = e.kind() == EntityResult::REPLAYED_HUMAN ||
+                        e.kind() == EntityResult::INTERACTIVE_HUMAN
+                    ? BIS_NEIGHBOUR_HUMAN
+                    : BIS_NEIGHBOUR_OBSTACLE;
+      neighbours_.push_back(nb);
+    }
+    robot_pair_ = robot;
+    robot_pair_.jacobian = nullptr;
+    robot_pair_.obstacle_state = nullptr;
+    robot_pair_.obstacle_state_dim = 0;
+    bis_agent_input ain{};
+    ain.struct_size = sizeof(bis_agent_input);
+    ain.dim = static_cast<uint32_t>(dim);
+    ain.dt = dt_;
+    ain.position = truth_.position.data();
+    ain.velocity = truth_.velocity.data();
+    ain.goal_position = gp.data();
+    ain.goal_velocity = gv.data();
+    ain.standard_normals = normals.data();
+    ain.length_scale = robot_truth.length_scale;
+    ain.frame = static_cast<uint32_t>(robot_truth.frame);
+    if (robot_truth.state != nullptr) {
+      ain.robot_state_dim = static_cast<uint32_t>(robot_truth.state->size());
+      ain.robot_state = robot_truth.state->data();
+      ain.robot_body_count = static_cast<uint32_t>(robot_truth.bodies->size());
+      ain.robot_bodies = robot_truth.bodies->data();
+      ain.robot_body_poses = robot_truth.poses->data();
+      ain.robot_pair = &robot_pair_;
+    }
+    ain.neighbour_count = static_cast<uint32_t>(neighbours_.size());
+    ain.neighbours = neighbours_.empty() ? nullptr : neighbours_.data();
     double accel[3] = {0, 0, 0};
     policy_->act(ain, accel);
     call_.u0 = VecN::Zero(human_->control_dim());
     for (int i = 0; i < human_->control_dim() && i < 3; ++i)
       call_.u0[i] = accel[i];
+    call_.length_scale = robot_truth.length_scale;
     prepare_call(*human_, human_->state(), dt_, call_pairs_.data(),
                  static_cast<uint32_t>(n), &call_);
     safety_->compute_control(call_.input, call_.output);
@@ -302,6 +337,8 @@ class InteractiveHuman : public Human {
   std::vector<PairTarget> targets_;
   std::vector<PairRecord> pairs_;
   std::vector<bis_obstacle_pair> call_pairs_;
+  std::vector<bis_neighbour> neighbours_;
+  bis_obstacle_pair robot_pair_{};
   ControlCall call_;
   VecN u_;
   // The true velocity and applied command of the last frame (for the finite
@@ -391,6 +428,18 @@ WorldEntity::WorldEntity(std::string id, EntityResult::Kind kind,
       kind_(kind),
       shape_proto_(shape),
       shape_(obstacle_shape(shape, planar)) {}
+
+double WorldEntity::bounding_radius() const {
+  switch (shape_.kind) {
+    case ObstacleShape::Kind::kSphere:
+      return shape_.radius;
+    case ObstacleShape::Kind::kCapsule:
+      return shape_.radius + shape_.half_axis.norm();
+    case ObstacleShape::Kind::kBox:
+      return shape_.half_extents.norm();
+  }
+  return 0;
+}
 
 uint64_t entity_seed(uint64_t episode_seed, int k) {
   // "entity" in the tag's high bytes.

@@ -36,6 +36,17 @@ struct EntityView {
 class WorldEntity;
 using Entities = std::vector<std::unique_ptr<WorldEntity>>;
 
+/// The robot as it truly is in a frame, for the entities that decide (the
+/// ABI 1.2 part of an agent's input); the pointers are the world's, valid
+/// during decide.
+struct RobotTruth {
+  const VecN* state = nullptr;
+  const std::vector<bis_body>* bodies = nullptr;
+  const std::vector<bis_segment>* poses = nullptr;  ///< at *state
+  double length_scale = 1.0;
+  int frame = 0;
+};
+
 /// A human or an obstacle. Per frame the world calls, in this order:
 /// begin_frame (the true state; no random draws), observe (what the robot
 /// is told; measurement draws), decide (interactive humans: policy and
@@ -52,10 +63,12 @@ class WorldEntity {
   /// Lets an interactive human see the others: called once all entities
   /// exist; `self` is this entity's index.
   virtual void connect(const Entities& /*all*/, int /*self*/) {}
-  /// Decides this frame's command from the true world: every entity's state
-  /// and the robot's true pair with each (`robot_pairs[k]`, entity k).
+  /// Decides this frame's command from the true world: every entity's
+  /// state, the robot's true pair with each (`robot_pairs[k]`, entity k) and
+  /// the robot itself.
   virtual void decide(const Entities& /*all*/,
-                      const std::vector<PairRecord>& /*robot_pairs*/) {}
+                      const std::vector<PairRecord>& /*robot_pairs*/,
+                      const RobotTruth& /*robot*/) {}
   /// Applies the decided command for one frame.
   virtual void apply() {}
 
@@ -63,6 +76,9 @@ class WorldEntity {
   const ObstacleShape& shape() const { return shape_; }
   bis::v1::EntityResult::Kind kind() const { return kind_; }
   const std::string& id() const { return id_; }
+  /// Radius of a sphere about the centre that holds the shape (0 for a
+  /// point).
+  double bounding_radius() const;
   /// The shape as the scenario gives it (for results and the replay).
   const bis::v1::Shape& shape_proto() const { return shape_proto_; }
   /// Goals this entity reached (interactive humans).

@@ -21,10 +21,10 @@ void apply_corrections(const ControlInput& in, ControlOutput& out, double d_min,
   int corrected = 0;
   for (int i = 0; i < in.pair_count(); ++i) {
     const EnergyTerms e = safety_index(in, i, d_min, k);
-    if (i == 0 || e.value > out.raw->phi) {
-      out.raw->critical_pair = static_cast<uint32_t>(i);
-      out.raw->phi = e.value;
-      out.raw->lf_phi = e.lf;
+    if (i == 0 || e.value > out.phi()) {
+      out.set_critical_pair(i);
+      out.set_phi(e.value);
+      out.set_lf_phi(e.lf);
       out.lg_phi = e.lg;
     }
     if (e.value >= 0.0) {
@@ -32,8 +32,8 @@ void apply_corrections(const ControlInput& in, ControlOutput& out, double d_min,
       ++corrected;
     }
   }
-  out.raw->active_constraints = static_cast<uint32_t>(corrected);
-  out.raw->intervened = corrected > 0 ? 1 : 0;
+  out.set_active_constraints(corrected);
+  out.set_intervened(corrected > 0);
 }
 
 }  // namespace bis::controllers

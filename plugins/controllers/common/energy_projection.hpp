@@ -86,7 +86,7 @@ struct ProjectionSettings {
   double metric_eps = 1e-3;  ///< model: relative regularisation
 };
 
-namespace detail {
+namespace projection_steps {
 
 inline VecN clip(const VecN& u, const ControlInput& in) {
   return u.cwiseMax(in.u_min).cwiseMin(in.u_max);
@@ -153,7 +153,7 @@ QpSolution project(const VecN& target, const QpSquare* q, const Rows& rows,
                  : solve_projection_qp(target, rows, rhs);
 }
 
-}  // namespace detail
+}  // namespace projection_steps
 
 /// Computes the safe control of `settings` and fills every diagnostic of
 /// `out`: the critical pair is the one with the largest (margined) energy;
@@ -189,7 +189,7 @@ inline void compute_projection_control(const ProjectionSettings& settings,
       critical_xi = xi;
       critical_row = on ? enforced : -1;
       out.lg_phi = e.lg;
-      out.raw->lf_phi = e.lf;
+      out.set_lf_phi(e.lf);
     }
     if (on) {
       a.row(enforced) = e.lg.transpose();
@@ -197,10 +197,10 @@ inline void compute_projection_control(const ProjectionSettings& settings,
       ++enforced;
     }
   }
-  out.raw->critical_pair = static_cast<uint32_t>(critical);
-  out.raw->phi = critical_value;
-  out.raw->slack = critical_xi;
-  out.raw->active_constraints = static_cast<uint32_t>(enforced);
+  out.set_critical_pair(critical);
+  out.set_phi(critical_value);
+  out.set_slack(critical_xi);
+  out.set_active_constraints(enforced);
   // The point to project: u0 (the paper) or BIS's scaled reference. Exactly
   // u0 when the scale is 1, so the default path is unchanged bit for bit.
   const VecN target = settings.reference_scale == 1.0
@@ -208,7 +208,7 @@ inline void compute_projection_control(const ProjectionSettings& settings,
                           : VecN(settings.reference_scale * in.u0);
   if (enforced == 0 && !settings.bounded) {  // solver not run
     out.u = target;
-    out.raw->intervened = (out.u.array() != in.u0.array()).any() ? 1 : 0;
+    out.set_intervened((out.u.array() != in.u0.array()).any());
     return;
   }
 
@@ -216,14 +216,14 @@ inline void compute_projection_control(const ProjectionSettings& settings,
   const auto rhs = b.head(enforced);
   QpSquare metric;
   const QpSquare* q =
-      detail::metric_of(settings, in, &metric) ? &metric : nullptr;
+      projection_steps::metric_of(settings, in, &metric) ? &metric : nullptr;
   const QpSolution sol =
-      detail::project(target, q, rows, rhs, settings.bounded, in);
+      projection_steps::project(target, q, rows, rhs, settings.bounded, in);
   if (sol.status == QpStatus::kOptimal) {
-    out.raw->solver_status = BIS_SOLVER_OPTIMAL;
+    out.set_solver_status(SolverStatus::kOptimal);
     out.u = sol.u;
   } else if (sol.status == QpStatus::kInfeasible) {
-    out.raw->solver_status = BIS_SOLVER_INFEASIBLE;
+    out.set_solver_status(SolverStatus::kInfeasible);
     if (settings.fallback == Fallback::kReference) {
       out.u = in.u0;
     } else {
@@ -232,11 +232,12 @@ inline void compute_projection_control(const ProjectionSettings& settings,
           q != nullptr ? solve_weighted_projection_qp(target, *q, rows, rhs)
                        : solve_projection_qp(target, rows, rhs);
       if (relaxed.status != QpStatus::kOptimal && critical_row >= 0) {
-        relaxed = detail::project(target, q, rows.middleRows(critical_row, 1),
-                                  rhs.segment(critical_row, 1), false, in);
+        relaxed = projection_steps::project(
+            target, q, rows.middleRows(critical_row, 1),
+            rhs.segment(critical_row, 1), false, in);
       }
       VecN u = relaxed.status == QpStatus::kOptimal ? relaxed.u : VecN(in.u0);
-      out.u = settings.bounded ? detail::clip(u, in) : u;
+      out.u = settings.bounded ? projection_steps::clip(u, in) : u;
     }
   } else if (sol.status == QpStatus::kInvalid && q != nullptr) {
     throw Error(BIS_STATUS_NUMERICAL_FAILURE,
@@ -244,7 +245,7 @@ inline void compute_projection_control(const ProjectionSettings& settings,
   } else {
     throw Error(BIS_STATUS_NUMERICAL_FAILURE, "projection QP did not converge");
   }
-  out.raw->intervened = (out.u.array() != in.u0.array()).any() ? 1 : 0;
+  out.set_intervened((out.u.array() != in.u0.array()).any());
 }
 
 }  // namespace bis::controllers

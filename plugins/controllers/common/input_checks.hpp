@@ -10,21 +10,17 @@ namespace bis::controllers {
 /// Throws bis::Error(INVALID_ARGUMENT) unless the input is usable; the box
 /// limits are required only when `needs_limits`.
 inline void check_input(const ControlInput& in, bool needs_limits) {
-  const bis_control_input& raw = *in.raw;
-  if (raw.state_dim < 1 || raw.state_dim > static_cast<uint32_t>(kMaxDim) ||
-      raw.control_dim < 1 || raw.control_dim > static_cast<uint32_t>(kMaxDim))
+  if (in.state_dim() < 1 || in.state_dim() > kMaxDim || in.control_dim() < 1 ||
+      in.control_dim() > kMaxDim)
+    throw Error(
+        BIS_STATUS_INVALID_ARGUMENT,
+        "state or control dimension outside 1.." + std::to_string(kMaxDim));
+  if (!in.complete(false))
     throw Error(BIS_STATUS_INVALID_ARGUMENT,
-                "state or control dimension outside 1..16");
-  if (raw.u0 == nullptr || raw.f == nullptr || raw.g == nullptr ||
-      raw.pairs == nullptr)
-    throw Error(BIS_STATUS_INVALID_ARGUMENT, "missing u0, f, g or pairs");
-  if (needs_limits && (raw.u_min == nullptr || raw.u_max == nullptr))
+                "missing u0, f, g, pairs or a pair's jacobian");
+  if (needs_limits && !in.complete(true))
     throw Error(BIS_STATUS_INVALID_ARGUMENT,
                 "bounded = true needs u_min and u_max");
-  for (uint32_t i = 0; i < raw.pair_count; ++i) {
-    if (raw.pairs[i].jacobian == nullptr)
-      throw Error(BIS_STATUS_INVALID_ARGUMENT, "pair without jacobian");
-  }
 }
 
 }  // namespace bis::controllers

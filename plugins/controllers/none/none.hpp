@@ -31,10 +31,10 @@ class None {
     check_input(in, false);
     for (int i = 0; i < in.pair_count(); ++i) {
       const EnergyTerms e = safety_index(in, i, d_min_, k_);
-      if (i == 0 || e.value > out.raw->phi) {
-        out.raw->critical_pair = static_cast<uint32_t>(i);
-        out.raw->phi = e.value;
-        out.raw->lf_phi = e.lf;
+      if (i == 0 || e.value > out.phi()) {
+        out.set_critical_pair(i);
+        out.set_phi(e.value);
+        out.set_lf_phi(e.lf);
         out.lg_phi = e.lg;
       }
     }

@@ -66,13 +66,14 @@
 #include <string>
 
 #include "bis/plugin.hpp"
+#include "robots/common/arm_params.hpp"
 #include "robots/common/parameter_checks.hpp"
 #include "robots/common/pitch_chain.hpp"
 #include "robots/common/segment.hpp"
 
 namespace bis::robots {
 
-class Arm4dof {
+class Arm4dof : public RobotModel<8, 4> {
   static constexpr double kPi = std::numbers::pi;
 
  public:
@@ -81,82 +82,68 @@ class Arm4dof {
   static constexpr const char* kSummary =
       "Spatial arm with a yaw and three pitch joints, joint-space "
       "double-integrator dynamics (BIS RobotArm).";
-  static constexpr bis_param_decl kParams[] = {
-      real_param("base_x", -4.0, -1e3, 1e3, "Base x position (m)."),
-      real_param("base_y", -4.0, -1e3, 1e3, "Base y position (m)."),
-      real_param("base_z", 0.0, 0.0, 1e2,
-                 "Base height above the ground z = 0 (m)."),
-      real_param("link1_length", 4.5, 1e-3, 1e2, "Length of link 1 (m)."),
-      real_param("link2_length", 4.5, 1e-3, 1e2, "Length of link 2 (m)."),
-      real_param("link3_length", 2.0, 1e-3, 1e2, "Length of link 3 (m)."),
-      real_param("initial_yaw", 0.0, -2.0 * kPi, 2.0 * kPi,
-                 "Initial yaw angle (rad)."),
-      real_param("initial_theta1", kPi / 2.0, -2.0 * kPi, 2.0 * kPi,
-                 "Initial pitch joint 1 angle (rad)."),
-      real_param("initial_theta2", -kPi / 2.0, -2.0 * kPi, 2.0 * kPi,
-                 "Initial pitch joint 2 angle (rad)."),
-      real_param("initial_theta3", -kPi / 2.0, -2.0 * kPi, 2.0 * kPi,
-                 "Initial pitch joint 3 angle (rad)."),
-      real_param("initial_yaw_rate", 0.0, -1e2, 1e2,
-                 "Initial yaw rate (rad/s)."),
-      real_param("initial_theta1_rate", 0.0, -1e2, 1e2,
-                 "Initial rate of pitch joint 1 (rad/s)."),
-      real_param("initial_theta2_rate", 0.0, -1e2, 1e2,
-                 "Initial rate of pitch joint 2 (rad/s)."),
-      real_param("initial_theta3_rate", 0.0, -1e2, 1e2,
-                 "Initial rate of pitch joint 3 (rad/s)."),
-      real_param("yaw_min", -kPi / 4.0, -2.0 * kPi, 2.0 * kPi,
-                 "Lower limit of the yaw angle (rad)."),
-      real_param("yaw_max", 3.0 * kPi / 4.0, -2.0 * kPi, 2.0 * kPi,
-                 "Upper limit of the yaw angle (rad)."),
-      real_param("theta1_min", 0.0, -2.0 * kPi, 2.0 * kPi,
-                 "Lower limit of pitch joint 1 (rad)."),
-      real_param("theta1_max", 3.0 * kPi / 4.0, -2.0 * kPi, 2.0 * kPi,
-                 "Upper limit of pitch joint 1 (rad)."),
-      real_param("theta2_min", -3.0 * kPi / 4.0, -2.0 * kPi, 2.0 * kPi,
-                 "Lower limit of pitch joint 2 (rad)."),
-      real_param("theta2_max", 0.0, -2.0 * kPi, 2.0 * kPi,
-                 "Upper limit of pitch joint 2 (rad)."),
-      real_param("theta3_min", -3.0 * kPi / 4.0, -2.0 * kPi, 2.0 * kPi,
-                 "Lower limit of pitch joint 3 (rad)."),
-      real_param("theta3_max", 0.0, -2.0 * kPi, 2.0 * kPi,
-                 "Upper limit of pitch joint 3 (rad)."),
-      real_param("max_joint_acceleration", kPi, 1e-6, 1e3,
-                 "Bound on each joint acceleration (rad/s^2)."),
-      real_param("max_joint_speed", kPi / 4.0, 1e-6, 1e2,
-                 "Bound on each joint rate (rad/s)."),
-      real_param(
-          "max_end_effector_speed", 2.0, 1e-3, 1e3,
-          "Bound on the end-effector speed, kept by project_state (m/s)."),
-      real_param("speed_scale_factor", 0.9, 0.01, 0.99,
-                 "Factor applied to the joint rates per step of the speed "
-                 "projection."),
-      real_param("radius", 0.0, 0.0, 10.0, "Radius of the link capsules (m)."),
-      real_param(
-          "min_base_offset", 0.1, 0.0, 1e2,
-          "Least distance of a link-1 material point from the base (m)."),
-      real_param("reference_switch_distance", 2.0, 0.0, 1e3,
-                 "Goal distance beyond which u0 uses the far gains (m)."),
-      real_param("reference_far_gain", 0.2, 0.0, 1e3,
-                 "Gain k on J^T dp while far from the goal (1/(m s^2))."),
-      real_param("reference_far_kv", 1.0, 0.0, 1e3,
-                 "Damping gain on the joint rates while far from the goal "
-                 "(1/s)."),
-      real_param("reference_near_gain", 0.1, 0.0, 1e3,
-                 "Gain k on J^T dp near the goal (1/(m s^2))."),
-      real_param("reference_near_kv", 2.0, 0.0, 1e3,
-                 "Damping gain on the joint rates near the goal (1/s)."),
-      real_param("reference_ground_height", 1e-3, 0.0, 1e2,
-                 "End-effector height below which u0 lifts pitch joint 1 (m)."),
-  };
+  static constexpr auto kParams =
+      params(
+          real_param("base_x", -4.0, -1e3, 1e3, "Base x position (m)."),
+          real_param("base_y", -4.0, -1e3, 1e3, "Base y position (m)."),
+          real_param("base_z", 0.0, 0.0, 1e2,
+                     "Base height above the ground z = 0 (m)."),
+          real_param("link1_length", 4.5, 1e-3, 1e2, "Length of link 1 (m)."),
+          real_param("link2_length", 4.5, 1e-3, 1e2, "Length of link 2 (m)."),
+          real_param("link3_length", 2.0, 1e-3, 1e2, "Length of link 3 (m)."),
+          real_param("initial_yaw", 0.0, -2.0 * kPi, 2.0 * kPi,
+                     "Initial yaw angle (rad)."),
+          real_param("initial_theta1", kPi / 2.0, -2.0 * kPi, 2.0 * kPi,
+                     "Initial pitch joint 1 angle (rad)."),
+          real_param("initial_theta2", -kPi / 2.0, -2.0 * kPi, 2.0 * kPi,
+                     "Initial pitch joint 2 angle (rad)."),
+          real_param("initial_theta3", -kPi / 2.0, -2.0 * kPi, 2.0 * kPi,
+                     "Initial pitch joint 3 angle (rad)."),
+          real_param("initial_yaw_rate", 0.0, -1e2, 1e2,
+                     "Initial yaw rate (rad/s)."),
+          real_param("initial_theta1_rate", 0.0, -1e2, 1e2,
+                     "Initial rate of pitch joint 1 (rad/s)."),
+          real_param("initial_theta2_rate", 0.0, -1e2, 1e2,
+                     "Initial rate of pitch joint 2 (rad/s)."),
+          real_param("initial_theta3_rate", 0.0, -1e2, 1e2,
+                     "Initial rate of pitch joint 3 (rad/s)."),
+          real_param("yaw_min", -kPi / 4.0, -2.0 * kPi, 2.0 * kPi,
+                     "Lower limit of the yaw angle (rad)."),
+          real_param("yaw_max", 3.0 * kPi / 4.0, -2.0 * kPi, 2.0 * kPi,
+                     "Upper limit of the yaw angle (rad)."),
+          real_param("theta1_min", 0.0, -2.0 * kPi, 2.0 * kPi,
+                     "Lower limit of pitch joint 1 (rad)."),
+          real_param("theta1_max", 3.0 * kPi / 4.0, -2.0 * kPi, 2.0 * kPi,
+                     "Upper limit of pitch joint 1 (rad)."),
+          real_param("theta2_min", -3.0 * kPi / 4.0, -2.0 * kPi, 2.0 * kPi,
+                     "Lower limit of pitch joint 2 (rad)."),
+          real_param("theta2_max", 0.0, -2.0 * kPi, 2.0 * kPi,
+                     "Upper limit of pitch joint 2 (rad)."),
+          real_param("theta3_min", -3.0 * kPi / 4.0, -2.0 * kPi, 2.0 * kPi,
+                     "Lower limit of pitch joint 3 (rad)."),
+          real_param("theta3_max", 0.0, -2.0 * kPi, 2.0 * kPi,
+                     "Upper limit of pitch joint 3 (rad)."),
+          real_param("max_joint_acceleration", kPi, 1e-6, 1e3,
+                     "Bound on each joint acceleration (rad/s^2)."),
+          real_param("max_joint_speed", kPi / 4.0, 1e-6, 1e2,
+                     "Bound on each joint rate (rad/s).")) +
+      kArmSpeedAndBodyParams +
+      params(
+          real_param("reference_switch_distance", 2.0, 0.0, 1e3,
+                     "Goal distance beyond which u0 uses the far gains (m)."),
+          real_param("reference_far_gain", 0.2, 0.0, 1e3,
+                     "Gain k on J^T dp while far from the goal (1/(m s^2))."),
+          real_param("reference_far_kv", 1.0, 0.0, 1e3,
+                     "Damping gain on the joint rates while far from the goal "
+                     "(1/s)."),
+          real_param("reference_near_gain", 0.1, 0.0, 1e3,
+                     "Gain k on J^T dp near the goal (1/(m s^2))."),
+          real_param("reference_near_kv", 2.0, 0.0, 1e3,
+                     "Damping gain on the joint rates near the goal (1/s)."),
+          real_param(
+              "reference_ground_height", 1e-3, 0.0, 1e2,
+              "End-effector height below which u0 lifts pitch joint 1 (m)."));
 
-  static constexpr int kStateDim = 8;
-  static constexpr int kControlDim = 4;
-  using State = Eigen::Matrix<double, 8, 1>;
-  using Control = Eigen::Matrix<double, 4, 1>;
-  using InputMatrix = Eigen::Matrix<double, 8, 4>;
-  using StateMatrix = Eigen::Matrix<double, 8, 8>;
-  using PointJacobian = Eigen::Matrix<double, 6, 8>;
   using Joints = Eigen::Vector4d;
   using Pitches = Eigen::Vector3d;
 

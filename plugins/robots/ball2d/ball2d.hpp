@@ -25,26 +25,14 @@ class Ball2d : public BallModel<2> {
   static constexpr const char* kVersion = "1.0.0";
   static constexpr const char* kSummary =
       "Point-mass ball in 2D, double-integrator dynamics (BIS ball).";
-  static constexpr bis_param_decl kParams[] = {
-      real_param("initial_px", -5.0, -1e3, 1e3, "Initial x position (m)."),
-      real_param("initial_py", -5.0, -1e3, 1e3, "Initial y position (m)."),
-      real_param("initial_vx", 0.0, -1e2, 1e2, "Initial x velocity (m/s)."),
-      real_param("initial_vy", 0.0, -1e2, 1e2, "Initial y velocity (m/s)."),
-      real_param("max_acceleration", 4.0, 1e-6, 1e3,
-                 "Bound on each acceleration component (m/s^2)."),
-      real_param("max_speed", 2.0, 1e-6, 1e2,
-                 "Bound on each velocity component (m/s)."),
-      real_param("radius", 0.0, 0.0, 10.0, "Radius of the ball's sphere (m)."),
-      real_param(
-          "reference_switch_distance", 2.0, 0.0, 1e3,
-          "Goal distance beyond which u0 accelerates at full scale (m)."),
-      real_param("reference_far_acceleration", 4.0, 0.0, 1e3,
-                 "Largest u0 component while far from the goal (m/s^2)."),
-      real_param("reference_kp", 1.0, 0.0, 1e3,
-                 "Position gain of u0 near the goal (1/s^2)."),
-      real_param("reference_kd", 2.0, 0.0, 1e3,
-                 "Velocity gain of u0 near the goal (1/s)."),
-  };
+  static constexpr auto kParams =
+      params(
+          real_param("initial_px", -5.0, -1e3, 1e3, "Initial x position (m)."),
+          real_param("initial_py", -5.0, -1e3, 1e3, "Initial y position (m)."),
+          real_param("initial_vx", 0.0, -1e2, 1e2, "Initial x velocity (m/s)."),
+          real_param("initial_vy", 0.0, -1e2, 1e2,
+                     "Initial y velocity (m/s).")) +
+      kCommonParams;
 
   explicit Ball2d(const Params& params) : BallModel<2>(params) {
     check_declared_ranges(kParams, params);

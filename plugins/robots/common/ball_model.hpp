@@ -17,18 +17,36 @@
 namespace bis::robots {
 
 template <int N>
-class BallModel {
+class BallModel : public RobotModel<2 * N, N> {
   static_assert(N == 2 || N == 3, "a ball lives in 2 or 3 dimensions");
+  using Base = RobotModel<2 * N, N>;
 
  public:
-  static constexpr int kStateDim = 2 * N;
-  static constexpr int kControlDim = N;
-  using State = Eigen::Matrix<double, kStateDim, 1>;
-  using Control = Eigen::Matrix<double, kControlDim, 1>;
-  using InputMatrix = Eigen::Matrix<double, kStateDim, kControlDim>;
-  using StateMatrix = Eigen::Matrix<double, kStateDim, kStateDim>;
-  using PointJacobian = Eigen::Matrix<double, 6, kStateDim>;
+  using typename Base::Control;
+  using typename Base::InputMatrix;
+  using typename Base::PointJacobian;
+  using typename Base::State;
+  using typename Base::StateMatrix;
   using Position = Eigen::Matrix<double, N, 1>;
+  using Base::kStateDim;
+
+  /// The parameters after the initial position and velocity, shared by
+  /// ball2d and ball3d (in this order).
+  static constexpr auto kCommonParams = params(
+      real_param("max_acceleration", 4.0, 1e-6, 1e3,
+                 "Bound on each acceleration component (m/s^2)."),
+      real_param("max_speed", 2.0, 1e-6, 1e2,
+                 "Bound on each velocity component (m/s)."),
+      real_param("radius", 0.0, 0.0, 10.0, "Radius of the ball's sphere (m)."),
+      real_param(
+          "reference_switch_distance", 2.0, 0.0, 1e3,
+          "Goal distance beyond which u0 accelerates at full scale (m)."),
+      real_param("reference_far_acceleration", 4.0, 0.0, 1e3,
+                 "Largest u0 component while far from the goal (m/s^2)."),
+      real_param("reference_kp", 1.0, 0.0, 1e3,
+                 "Position gain of u0 near the goal (1/s^2)."),
+      real_param("reference_kd", 2.0, 0.0, 1e3,
+                 "Velocity gain of u0 near the goal (1/s)."));
 
   int workspace_dim() const { return N; }
   int body_count() const { return 1; }
@@ -61,7 +79,6 @@ class BallModel {
   }
 
   /// The box limits are all a ball has; the host applies them.
-  void project_state(State&) const {}
 
   void body_poses(const State& x, bis_segment* poses) const {
     const Vec3 p = position(x);

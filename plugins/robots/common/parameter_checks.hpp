@@ -21,9 +21,8 @@ inline void require(bool condition, const std::string& message) {
 }
 
 /// Throws unless every declared parameter lies within its declared range.
-template <std::size_t N>
-void check_declared_ranges(const bis_param_decl (&decls)[N],
-                           const Params& params) {
+template <class List>
+void check_declared_ranges(const List& decls, const Params& params) {
   for (const bis_param_decl& decl : decls) {
     const double value = params.real(decl.name);
     if (value >= decl.min_value && value <= decl.max_value) continue;

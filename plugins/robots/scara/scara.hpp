@@ -42,66 +42,52 @@
 #include <numbers>
 
 #include "bis/plugin.hpp"
+#include "robots/common/arm_params.hpp"
 #include "robots/common/parameter_checks.hpp"
 #include "robots/common/pitch_chain.hpp"
 #include "robots/common/segment.hpp"
 
 namespace bis::robots {
 
-class Scara {
+class Scara : public RobotModel<4, 2> {
  public:
   static constexpr const char* kName = "scara";
   static constexpr const char* kVersion = "1.0.0";
   static constexpr const char* kSummary =
       "Planar two-link arm with joint-space double-integrator dynamics (BIS "
       "SCARA).";
-  static constexpr bis_param_decl kParams[] = {
-      real_param("base_x", -4.0, -1e3, 1e3, "Base x position (m)."),
-      real_param("base_y", -4.0, -1e3, 1e3, "Base y position (m)."),
-      real_param("link1_length", 4.5, 1e-3, 1e2, "Length of link 1 (m)."),
-      real_param("link2_length", 4.5, 1e-3, 1e2, "Length of link 2 (m)."),
-      real_param("initial_theta1", 0.0, -2.0 * std::numbers::pi,
-                 2.0 * std::numbers::pi, "Initial angle of joint 1 (rad)."),
-      real_param("initial_theta2", 0.0, -2.0 * std::numbers::pi,
-                 2.0 * std::numbers::pi, "Initial angle of joint 2 (rad)."),
-      real_param("initial_theta1_rate", 0.0, -1e2, 1e2,
-                 "Initial rate of joint 1 (rad/s)."),
-      real_param("initial_theta2_rate", 0.0, -1e2, 1e2,
-                 "Initial rate of joint 2 (rad/s)."),
-      real_param("max_joint_acceleration", 2.0 * std::numbers::pi, 1e-6, 1e3,
-                 "Bound on each joint acceleration (rad/s^2)."),
-      real_param("max_joint_speed", std::numbers::pi / 4.0, 1e-6, 1e2,
-                 "Bound on each joint rate (rad/s)."),
-      real_param(
-          "max_end_effector_speed", 2.0, 1e-3, 1e3,
-          "Bound on the end-effector speed, kept by project_state (m/s)."),
-      real_param("speed_scale_factor", 0.9, 0.01, 0.99,
-                 "Factor applied to the joint rates per step of the speed "
-                 "projection."),
-      real_param("radius", 0.0, 0.0, 10.0, "Radius of the link capsules (m)."),
-      real_param(
-          "min_base_offset", 0.1, 0.0, 1e2,
-          "Least distance of a link-1 material point from the base (m)."),
-      real_param("reference_switch_distance", 2.0, 0.0, 1e3,
-                 "Goal distance beyond which u0 uses the far gain (m)."),
-      real_param("reference_far_gain", 0.2, 0.0, 1e3,
-                 "Gain k on J^T dp while far from the goal (1/(m s^2))."),
-      real_param("reference_near_gain", 0.1, 0.0, 1e3,
-                 "Gain k on J^T dp near the goal (1/(m s^2))."),
-      real_param("reference_kv", 1.0, 0.0, 1e3,
-                 "Damping gain of u0 on the joint rates (1/s)."),
-      bool_param("bis_velocity_quirk", false,
-                 "BIS v1.0's y velocity, without link 2's theta1_dot term "
-                 "(d_dot, speed limit, goals)."),
-  };
+  static constexpr auto kParams =
+      params(
+          real_param("base_x", -4.0, -1e3, 1e3, "Base x position (m)."),
+          real_param("base_y", -4.0, -1e3, 1e3, "Base y position (m)."),
+          real_param("link1_length", 4.5, 1e-3, 1e2, "Length of link 1 (m)."),
+          real_param("link2_length", 4.5, 1e-3, 1e2, "Length of link 2 (m)."),
+          real_param("initial_theta1", 0.0, -2.0 * std::numbers::pi,
+                     2.0 * std::numbers::pi, "Initial angle of joint 1 (rad)."),
+          real_param("initial_theta2", 0.0, -2.0 * std::numbers::pi,
+                     2.0 * std::numbers::pi, "Initial angle of joint 2 (rad)."),
+          real_param("initial_theta1_rate", 0.0, -1e2, 1e2,
+                     "Initial rate of joint 1 (rad/s)."),
+          real_param("initial_theta2_rate", 0.0, -1e2, 1e2,
+                     "Initial rate of joint 2 (rad/s)."),
+          real_param("max_joint_acceleration", 2.0 * std::numbers::pi, 1e-6,
+                     1e3, "Bound on each joint acceleration (rad/s^2)."),
+          real_param("max_joint_speed", std::numbers::pi / 4.0, 1e-6, 1e2,
+                     "Bound on each joint rate (rad/s).")) +
+      kArmSpeedAndBodyParams +
+      params(
+          real_param("reference_switch_distance", 2.0, 0.0, 1e3,
+                     "Goal distance beyond which u0 uses the far gain (m)."),
+          real_param("reference_far_gain", 0.2, 0.0, 1e3,
+                     "Gain k on J^T dp while far from the goal (1/(m s^2))."),
+          real_param("reference_near_gain", 0.1, 0.0, 1e3,
+                     "Gain k on J^T dp near the goal (1/(m s^2))."),
+          real_param("reference_kv", 1.0, 0.0, 1e3,
+                     "Damping gain of u0 on the joint rates (1/s)."),
+          bool_param("bis_velocity_quirk", false,
+                     "BIS v1.0's y velocity, without link 2's theta1_dot term "
+                     "(d_dot, speed limit, goals)."));
 
-  static constexpr int kStateDim = 4;
-  static constexpr int kControlDim = 2;
-  using State = Eigen::Matrix<double, 4, 1>;
-  using Control = Eigen::Matrix<double, 2, 1>;
-  using InputMatrix = Eigen::Matrix<double, 4, 2>;
-  using StateMatrix = Eigen::Matrix<double, 4, 4>;
-  using PointJacobian = Eigen::Matrix<double, 6, 4>;
   using Joints = Eigen::Vector2d;
 
   explicit Scara(const Params& params)

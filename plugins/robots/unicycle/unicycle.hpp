@@ -35,13 +35,13 @@
 
 namespace bis::robots {
 
-class Unicycle {
+class Unicycle : public RobotModel<4, 2> {
  public:
   static constexpr const char* kName = "unicycle";
   static constexpr const char* kVersion = "1.0.0";
   static constexpr const char* kSummary =
       "Planar unicycle with forward speed and heading states (BIS unicycle).";
-  static constexpr bis_param_decl kParams[] = {
+  static constexpr auto kParams = params(
       real_param("initial_px", -5.0, -1e3, 1e3, "Initial x position (m)."),
       real_param("initial_py", -5.0, -1e3, 1e3, "Initial y position (m)."),
       real_param("initial_speed", 0.0, -1e2, 1e2,
@@ -60,18 +60,10 @@ class Unicycle {
       real_param("reference_kv", 2.0, 0.0, 1e3,
                  "Gain of u0's acceleration on the speed |v| (1/s)."),
       real_param("reference_k_heading", 2.0, 0.0, 1e3,
-                 "Gain of u0's turn rate on the heading error (1/s)."),
-  };
+                 "Gain of u0's turn rate on the heading error (1/s)."));
 
-  static constexpr int kStateDim = 4;
-  static constexpr int kControlDim = 2;
   /// theta (state 3) is an angle kept in (-pi, pi] by project_state.
   static constexpr uint64_t kAngularStates = uint64_t{1} << 3;
-  using State = Eigen::Matrix<double, 4, 1>;
-  using Control = Eigen::Matrix<double, 2, 1>;
-  using InputMatrix = Eigen::Matrix<double, 4, 2>;
-  using StateMatrix = Eigen::Matrix<double, 4, 4>;
-  using PointJacobian = Eigen::Matrix<double, 6, 4>;
 
   explicit Unicycle(const Params& params)
       : max_acceleration_(params.real("max_acceleration")),

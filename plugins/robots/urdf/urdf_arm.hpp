@@ -51,23 +51,14 @@
 
 namespace bis::robots {
 
-class UrdfArm {
+class UrdfArm : public RobotModel<Eigen::Dynamic, Eigen::Dynamic> {
  public:
-  static constexpr int kStateDim = Eigen::Dynamic;
-  static constexpr int kControlDim = Eigen::Dynamic;
   /// Movable joints a URDF robot declares parameters for (5 each, beside
   /// kGlobalParams, within Params' 64).
   static constexpr int kMaxJoints = 8;
   static constexpr int kGlobalParams = 15;
   /// Joints of a chain, fixed ones included.
   static constexpr int kMaxChainJoints = 31;
-  using State = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDim, 1>;
-  using Control = State;
-  using InputMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0,
-                                    kMaxDim, kMaxDim>;
-  using StateMatrix = InputMatrix;
-  using PointJacobian = Jacobian6;
-  using Metric = InputMatrix;
 
   /// The parameter declarations of a file's robot (written to `decls`,
   /// whose strings live in `strings`).
