@@ -30,6 +30,23 @@ add_test(NAME format.clang_format
           -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${PROJECT_SOURCE_DIR}/cmake/CheckFormat.cmake)
 
+# The project cites only itself: no file outside tests/fixtures names a file
+# the repository does not hold (cmake/CheckCitations.cmake has the patterns).
+# The second test runs the same check on a fixture that plants two such
+# citations and expects both reported, so the check cannot pass vacuously.
+add_test(NAME docs.citations
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -P ${PROJECT_SOURCE_DIR}/cmake/CheckCitations.cmake)
+add_test(NAME docs.citations_fixture
+  COMMAND ${CMAKE_COMMAND}
+          -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/tests/fixtures/citations
+          -P ${PROJECT_SOURCE_DIR}/cmake/CheckCitations.cmake)
+set_tests_properties(docs.citations docs.citations_fixture
+                     PROPERTIES LABELS docs)
+set_tests_properties(docs.citations_fixture PROPERTIES
+  PASS_REGULAR_EXPRESSION
+  "notes.md: The metrics follow [^\n]*\nstart.txt: The start state[^\n]*\n.*2 citations of files outside")
+
 # The SDK's API reference builds without a single Doxygen warning (every
 # public entity documented, no broken reference). Once per configuration:
 # not repeated in a sanitizer build.

@@ -1,5 +1,5 @@
 // The benchmark's metrics on hand-built traces, expected values worked out
-// by hand from REFERENCE.md's definitions.
+// by hand from the definitions in docs/original-semantics.md, "Metrics".
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,5 +1,5 @@
-// The per-episode metrics of the benchmark (REFERENCE.md, "Metrics"), per
-// pair (robot and one entity: a human or an obstacle) and in total.
+// The per-episode metrics of the benchmark (docs/original-semantics.md,
+// "Metrics"), per pair (the robot and a human or an obstacle) and in total.
 #ifndef BIS_HOST_METRICS_EPISODE_METRICS_H_
 #define BIS_HOST_METRICS_EPISODE_METRICS_H_
 

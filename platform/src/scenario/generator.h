@@ -12,8 +12,8 @@
 
 namespace bis::host {
 
-/// The original benchmark's scenario distribution (REFERENCE.md), extended
-/// to several humans and static obstacles.
+/// The original benchmark's scenario distribution (docs/original-semantics.md,
+/// "Scenario generation"), extended to several humans and static obstacles.
 struct GeneratorOptions {
   uint32_t count = 40;
   double seconds = 30;

@@ -267,7 +267,7 @@ bis::v1::Scenario convert_original_scenario(const std::string& json,
   human->set_role(bis::v1::Agent::HUMAN);
   add_goals(human, human_goals);
   // The files do not hold the human's start; the original always starts it
-  // at (5, 5, 0) at rest (REFERENCE.md).
+  // at (5, 5, 0) at rest (docs/original-semantics.md, "The benchmark's world").
   set_vec(human->mutable_initial()->mutable_position(), 5, 5, 0);
   set_vec(human->mutable_initial()->mutable_velocity(), 0, 0, 0);
   for (const Row& r : moves) {

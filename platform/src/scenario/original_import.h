@@ -6,8 +6,8 @@
 // [x, y, z, vx, vy, vz], visited in order) and `human_moves` (one row
 // [x, y, z, vx, vy, vz] per frame: the passive human's recorded state). The
 // conversion keeps every number as it is; what the files do not hold (noise,
-// the human's start, a seed) comes from the original's fixed settings
-// (REFERENCE.md) and is stated below.
+// the human's start, a seed) comes from the original's fixed settings (docs/
+// original-semantics.md, "The benchmark's world", "Noise and estimation").
 #ifndef BIS_HOST_SCENARIO_ORIGINAL_IMPORT_H_
 #define BIS_HOST_SCENARIO_ORIGINAL_IMPORT_H_
 

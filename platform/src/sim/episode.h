@@ -65,8 +65,8 @@ struct EpisodeOptions {
 EpisodeOptions scaled_for(const bis::v1::Scenario& scenario,
                           EpisodeOptions options);
 
-/// The plugins an interactive human is made of: a ball model, its policy
-/// and its safety controller (REFERENCE.md: SSA with d_min 1, k 1).
+/// An interactive human: ball model, policy, safety controller (docs/
+/// original-semantics.md, "The interactive human": SSA, d_min 1, k 1).
 struct HumanAgent {
   const Plugin* planar_model = nullptr;   // for robots with workspace_dim 2
   const Plugin* spatial_model = nullptr;  // for robots with workspace_dim 3

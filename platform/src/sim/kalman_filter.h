@@ -13,8 +13,8 @@ namespace bis::host {
 using MatN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0,
                            bis::kMaxDim, bis::kMaxDim>;
 
-/// The benchmark's estimator (REFERENCE.md, "Noise and estimation"):
-/// discrete model x+ = A x + B u with Q = B B^T sigma_u^2, R = I sigma_m^2,
+/// The benchmark's estimator (docs/original-semantics.md, "Noise and
+/// estimation"): x+ = A x + B u, Q = B B^T sigma_u^2, R = I sigma_m^2,
 /// P0 = R, x0 = the first measurement, Joseph-form covariance update.
 /// The mean is propagated by the caller (through the nonlinear dynamics);
 /// the filter propagates the covariance with the linearisation A.

@@ -1,5 +1,5 @@
-// heuristic_human: BIS's scripted human, the policy that generates the
-// passive human's recorded motion (REFERENCE.md, "Scenario generation").
+// heuristic_human: BIS's scripted human, which generates the passive
+// human's motion (docs/original-semantics.md, "The heuristic human").
 //
 // The human is a ball (2 or 3 dimensions). With dp = goal_position - position
 // and its distance |dp|:
@@ -12,8 +12,8 @@
 //   |dp| <= near_distance:            a = A * (0.6 direction + 0.4
 //                                       velocity_error) + sigma n
 // with A = max_acceleration (4 m/s^2), sigma = noise_sigma (0.05 m/s^2) and
-// n the episode's standard normal draws, one per component. REFERENCE.md
-// names the noise for the middle band; the near band is "blended" the same
+// n the episode's standard normal draws, one per component. The original's
+// noise is known for the middle band; the near band is "blended" the same
 // way, so it gets the same noise. Each component is finally clipped to
 // [-A, A], the ball's own acceleration bound. Units: m, m/s, m/s^2.
 #ifndef BIS_AGENTS_HEURISTIC_HUMAN_HEURISTIC_HUMAN_HPP_
