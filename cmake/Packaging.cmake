@@ -13,6 +13,12 @@
 # CMake files and the module's file name.
 install(FILES README.md CHANGELOG.md docs/versioning.md docs/sdk-guide.md
         DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# The licence as Debian wants it: /usr/share/doc/bis/copyright in the
+# machine-readable format, with a stanza for the project (LICENSE), the
+# original benchmark's scenario data and the embedded three.js
+# (docs/licensing.md has the check behind it). It is the package's only
+# licence file; LICENSE itself is not installed again.
+install(FILES cmake/debian/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME bis)
@@ -27,7 +33,9 @@ leaderboard with its uncertainty. The package holds the bis command, the \
 bundled plugins, scenarios and experiments, and the SDK (headers and CMake \
 package) to build controller and robot-model plugins.")
 set(CPACK_PACKAGE_VENDOR "bis developers")
-set(CPACK_PACKAGE_CONTACT "bis developers")
+set(CPACK_PACKAGE_CONTACT "bis developers <bis@localhost>")
+# The control file's Maintainer (Debian wants a name and an address).
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "bis developers <bis@localhost>")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 # bis_<version>_<arch>.deb, Debian's own naming.
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)

@@ -6,7 +6,10 @@
 # (examples/custom_controller) builds against the packaged CMake files and
 # runs. The declared dependencies (dpkg-deb -I) must be exactly the Debian
 # packages of the libraries the packaged ELF files link (readelf's NEEDED,
-# resolved by ldd, owned per dpkg -S), plus the SDK's Eigen.
+# resolved by ldd, owned per dpkg -S), plus the SDK's Eigen. The control
+# file names a Maintainer, and /usr/share/doc/bis/copyright is in Debian's
+# machine-readable format with stanzas that match LICENSE, the original's
+# licence and the pinned three.js.
 #   check_package.sh BUILD_DIR SOURCE_DIR
 # Leaves the unpacked root in BUILD_DIR/tests/scratch/package/root for the
 # CI template's test (tests/package/check_ci_template.sh).
@@ -58,6 +61,73 @@ done
 # the writer with SIGPIPE.)
 stray=$(cd "$work/root" && find . -path '*/tests/*' -o -name '*bench*')
 [ -z "$stray" ] || fail "test or benchmark files in the package: $stray"
+
+# The licence, as Debian wants it: a Maintainer with an address in the
+# control file, and /usr/share/doc/bis/copyright in the machine-readable
+# format whose stanzas still describe the tree (cmake/debian/copyright).
+maintainer=$(dpkg-deb -f "$deb" Maintainer)
+name_address='^[^<>]+ <[^<>@ ]+@[^<> ]+>$'
+[[ "$maintainer" =~ $name_address ]] ||
+  fail "the control file's Maintainer is '$maintainer', not 'Name <address>'"
+copyright=$prefix/share/doc/bis/copyright
+[ -f "$copyright" ] && [ ! -L "$copyright" ] ||
+  fail "the package has no /usr/share/doc/bis/copyright"
+[ "$(stat -c %a "$copyright")" = 644 ] ||
+  fail "/usr/share/doc/bis/copyright has mode $(stat -c %a "$copyright")"
+[ "$(sed -n 1p "$copyright")" = \
+  "Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/" ] ||
+  fail "the copyright file's first line is not the copyright format 1.0's"
+# Each stanza on one line: "Files: a b Copyright: c License: d Comment: e".
+stanzas=$(awk 'BEGIN { RS = "" } { gsub(/\n /, " "); gsub(/\n/, " "); print }' \
+  "$copyright")
+field() {  # the value of field $2 in stanza $1
+  sed -E "s/^(.* )?$2: //; s/ [A-Z][A-Za-z-]*: .*//" <<< "$1"
+}
+files_of() {  # the Files stanza whose patterns include $1
+  local s
+  while read -r s; do
+    read -ra pats <<< "$(field "$s" Files)"
+    for p in "${pats[@]}"; do
+      [ "$p" = "$1" ] && { echo "$s"; return; }
+    done
+  done < <(grep '^Files: ' <<< "$stanzas")
+  fail "the copyright file has no Files stanza for $1"
+}
+notice() {  # a licence text with its lines joined, paragraphs by one space
+  sed 's/ \. / /g' | tr -s ' \n' '  ' | sed 's/^ //; s/ $//'
+}
+project=$(files_of '*')
+[ "Copyright (c) $(field "$project" Copyright)" = \
+  "$(sed -n 3p "$source_dir/LICENSE")" ] ||
+  fail "Files: *'s Copyright is not LICENSE's"
+original=$(files_of 'scenarios/original/scenario_*.binpb')
+[ "Copyright (c) $(field "$original" Copyright)" = \
+  "$(sed -n 3p "$source_dir/scenarios/original/LICENSE")" ] ||
+  fail "the original's stanza has not scenarios/original/LICENSE's copyright"
+three=$(files_of web/node_modules/three/build/three.module.min.js)
+three_pin=$(sed -n 's/.*"three": *"\([^"]*\)".*/\1/p' "$source_dir/web/package.json")
+[[ "$three" == *"three.js $three_pin,"* ]] ||
+  fail "the three.js stanza does not name the pinned version $three_pin"
+want=$(sed -n 's/^Copyright © //p' "$source_dir/web/node_modules/three/LICENSE")
+[ "$(field "$three" Copyright)" = "$want" ] ||
+  fail "the three.js stanza's Copyright is not its LICENSE's ('$want')"
+grep -aq "SPDX-License-Identifier: MIT" "$bis" ||
+  fail "the packaged bis does not carry three.js's licence header"
+# Every pattern still matches a file of the tree (three.js's after npm ci),
+# and every licence a stanza names has its text, LICENSE's word for word.
+while read -r s; do
+  read -ra pats <<< "$(field "$s" Files)"
+  for p in "${pats[@]}"; do
+    [ "$p" = '*' ] || compgen -G "$source_dir/$p" > /dev/null ||
+      fail "the copyright file's Files pattern $p matches nothing"
+  done
+  name=$(field "$s" License)
+  text=$(grep -E "^License: $name " <<< "$stanzas") ||
+    fail "the copyright file names licence $name without its text"
+  [ "$(notice <<< "${text#License: "$name" }")" = \
+    "$(sed 1,3d "$source_dir/LICENSE" | notice)" ] ||
+    fail "the text of licence $name is not LICENSE's permission notice"
+done < <(grep '^Files: ' <<< "$stanzas")
 
 # The packaged bis, from the unpacked root.
 "$bis" --version > "$work/version.txt"
