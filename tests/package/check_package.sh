@@ -74,8 +74,8 @@ copyright=$prefix/share/doc/bis/copyright
   fail "the package has no /usr/share/doc/bis/copyright"
 [ "$(stat -c %a "$copyright")" = 644 ] ||
   fail "/usr/share/doc/bis/copyright has mode $(stat -c %a "$copyright")"
-[ "$(sed -n 1p "$copyright")" = \
-  "Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/" ] ||
+format=https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/
+[ "$(sed -n 1p "$copyright")" = "Format: $format" ] ||
   fail "the copyright file's first line is not the copyright format 1.0's"
 # Each stanza on one line: "Files: a b Copyright: c License: d Comment: e".
 stanzas=$(awk 'BEGIN { RS = "" } { gsub(/\n /, " "); gsub(/\n/, " "); print }' \
@@ -105,16 +105,19 @@ original=$(files_of 'scenarios/original/scenario_*.binpb')
   "$(sed -n 3p "$source_dir/scenarios/original/LICENSE")" ] ||
   fail "the original's stanza has not scenarios/original/LICENSE's copyright"
 three=$(files_of web/node_modules/three/build/three.module.min.js)
-three_pin=$(sed -n 's/.*"three": *"\([^"]*\)".*/\1/p' "$source_dir/web/package.json")
+three_pin=$(sed -n 's/.*"three": *"\([^"]*\)".*/\1/p' \
+  "$source_dir/web/package.json")
 [[ "$three" == *"three.js $three_pin,"* ]] ||
   fail "the three.js stanza does not name the pinned version $three_pin"
-want=$(sed -n 's/^Copyright © //p' "$source_dir/web/node_modules/three/LICENSE")
+want=$(sed -n 's/^Copyright © //p' \
+  "$source_dir/web/node_modules/three/LICENSE")
 [ "$(field "$three" Copyright)" = "$want" ] ||
   fail "the three.js stanza's Copyright is not its LICENSE's ('$want')"
 grep -aq "SPDX-License-Identifier: MIT" "$bis" ||
   fail "the packaged bis does not carry three.js's licence header"
 # Every pattern still matches a file of the tree (three.js's after npm ci),
-# and every licence a stanza names has its text, LICENSE's word for word.
+# and every licence a stanza names has its text (Expat's: LICENSE's notice,
+# word for word).
 while read -r s; do
   read -ra pats <<< "$(field "$s" Files)"
   for p in "${pats[@]}"; do
@@ -124,7 +127,7 @@ while read -r s; do
   name=$(field "$s" License)
   text=$(grep -E "^License: $name " <<< "$stanzas") ||
     fail "the copyright file names licence $name without its text"
-  [ "$(notice <<< "${text#License: "$name" }")" = \
+  [ "$name" != Expat ] || [ "$(notice <<< "${text#License: "$name" }")" = \
     "$(sed 1,3d "$source_dir/LICENSE" | notice)" ] ||
     fail "the text of licence $name is not LICENSE's permission notice"
 done < <(grep '^Files: ' <<< "$stanzas")
