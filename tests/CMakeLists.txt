@@ -30,6 +30,18 @@ add_test(NAME format.clang_format
           -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${PROJECT_SOURCE_DIR}/cmake/CheckFormat.cmake)
 
+# The include graph fits the layer table of docs/ARCHITECTURE.md: no folder
+# includes one its row does not list, no cycle of components in a folder.
+find_program(BIS_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(BIS_PYTHON3 NAMES python3 REQUIRED)
+add_test(NAME layers.include_graph
+  COMMAND ${BIS_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/check_include_layers.py
+          ${PROJECT_SOURCE_DIR})
+add_test(NAME layers.checker
+  COMMAND ${BIS_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/check_include_layers_test.py)
+set_tests_properties(layers.include_graph layers.checker PROPERTIES
+  LABELS layers TIMEOUT 60)
+
 # The SDK's API reference builds without a single Doxygen warning (every
 # public entity documented, no broken reference). Once per configuration:
 # not repeated in a sanitizer build.

@@ -11,7 +11,8 @@ if(GIT_FOUND)
     set(BIS_GIT_COMMIT "unknown")
   endif()
 endif()
-configure_file(build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.h @ONLY)
+configure_file(results/build_info.h.in
+               ${CMAKE_CURRENT_BINARY_DIR}/results/build_info.h @ONLY)
 
 add_library(bis_host STATIC
   analysis/frontier.cc
@@ -43,6 +44,7 @@ add_library(bis_host STATIC
   results/provenance.cc
   results/result_merge.cc
   results/result_format.cc
+  run/execute.cc
   run/journal.cc
   run/run_plan.cc
   run/shard.cc
@@ -54,6 +56,7 @@ add_library(bis_host STATIC
   sim/agent.cc
   sim/control_call.cc
   sim/episode.cc
+  sim/episode_request.cc
   sim/kalman_filter.cc
   sim/world_entity.cc
   report/plot.cc

@@ -11,7 +11,7 @@
 #include "loader/params.h"
 #include "loader/plugin_registry.h"
 #include "results/provenance.h"
-#include "run/run_plan.h"
+#include "run/execute.h"
 #include "run_options.h"
 #include "summary.h"
 

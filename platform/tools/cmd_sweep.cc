@@ -15,6 +15,7 @@
 #include "results/fingerprint.h"
 #include "results/provenance.h"
 #include "results/result_format.h"
+#include "run/execute.h"
 #include "run/journal.h"
 #include "run/mpi_sweep.h"
 #include "run/shard.h"

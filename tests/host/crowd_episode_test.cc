@@ -13,7 +13,7 @@
 #include "bis/energy.hpp"
 #include "bis/unified.hpp"
 #include "loader/plugin_registry.h"
-#include "run/run_plan.h"
+#include "run/execute.h"
 #include "scenario/generator.h"
 #include "sim/episode.h"
 #include "sim/random_stream.h"

@@ -6,7 +6,7 @@
 
 #include "bis/unified.hpp"
 #include "loader/plugin_registry.h"
-#include "run/run_plan.h"
+#include "run/execute.h"
 #include "scenario/scenario_set.h"
 
 namespace bis::host {

@@ -6,6 +6,7 @@
 #include "io/proto_io.h"
 #include "loader/instances.h"
 #include "loader/params.h"
+#include "run/execute.h"
 #include "sim/agent.h"
 
 namespace bis::host {

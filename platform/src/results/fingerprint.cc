@@ -3,8 +3,8 @@
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <set>
 
-#include "build_info.h"
 #include "loader/content_hash.h"
+#include "results/build_info.h"
 
 namespace bis::host {
 

@@ -7,7 +7,7 @@
 #include <ctime>
 
 #include "bis/plugin_abi.h"
-#include "build_info.h"
+#include "results/build_info.h"
 #include "results/result_format.h"
 
 namespace bis::host {

@@ -1,6 +1,7 @@
 // The result format's version (ResultFile.schema_version): what this build
 // writes, what it reads, and how an older file is brought to the current
-// format when it is read. docs/versioning.md states the policy.
+// format when it is read (the version numbers themselves:
+// io/result_format_version.h). docs/versioning.md states the policy.
 #ifndef BIS_HOST_RESULTS_RESULT_FORMAT_H_
 #define BIS_HOST_RESULTS_RESULT_FORMAT_H_
 
@@ -8,15 +9,9 @@
 #include <filesystem>
 
 #include "bis/result.pb.h"
+#include "io/result_format_version.h"
 
 namespace bis::host {
-
-/// The format this build writes. 2: replications (episodes ordered by
-/// configuration, scenario, replication) and common noise streams by default.
-inline constexpr uint32_t kResultFormatVersion = 2;
-/// The oldest format this build reads. 1: one episode per (configuration,
-/// scenario), each configuration with its own noise stream.
-inline constexpr uint32_t kOldestResultFormatVersion = 1;
 
 /// Brings a result of an older format to the current one in memory, so that
 /// every reader sees one format: a format-1 file without replications gets

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "io/proto_io.h"
+#include "run/execute.h"
 
 namespace bis::host {
 namespace {

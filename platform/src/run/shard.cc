@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "io/proto_io.h"
+#include "run/execute.h"
 
 namespace bis::host {
 namespace {

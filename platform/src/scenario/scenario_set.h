@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bis/scenario.pb.h"
+#include "sim/world_limits.h"
 
 namespace bis::host {
 
@@ -19,11 +20,6 @@ struct LoadedScenario {
   std::filesystem::path path;
   bis::v1::Scenario scenario;
 };
-
-/// Most HUMAN agents and obstacles one scenario may hold together: each is
-/// one pair, and so one constraint row, of the controllers' QPs
-/// (kMaxQpConstraints in bis/qp.hpp).
-inline constexpr int kMaxEntities = 32;
 
 /// What an experiment's options demand of its scenarios.
 struct ScenarioRules {

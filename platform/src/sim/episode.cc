@@ -9,10 +9,10 @@
 
 #include "bis/unified.hpp"
 #include "metrics/episode_metrics.h"
-#include "scenario/scenario_set.h"
 #include "sim/agent.h"
 #include "sim/control_call.h"
 #include "sim/world_entity.h"
+#include "sim/world_limits.h"
 
 namespace bis::host {
 namespace {
@@ -97,17 +97,11 @@ const bis::v1::Agent& require_robot(const bis::v1::Scenario& s) {
   throw std::invalid_argument("scenario needs one ROBOT agent");
 }
 
-// BIS_LOOKAHEAD is defined by the recording it looks ahead in.
-constexpr const char* kLookaheadInteractive =
-    "options.frame_timing: BIS_LOOKAHEAD needs the passive human (a recording "
-    "to look one frame ahead in); human_mode INTERACTIVE has none";
-
 // Checks the robot agent and the options before any plugin instance is made
 // (the entities check their own agents and obstacles when they are made).
 const EpisodeRequest& validated(const EpisodeRequest& req) {
   require_robot(*req.scenario);
-  if (req.options.interactive && req.options.bis_lookahead)
-    throw std::invalid_argument(kLookaheadInteractive);
+  check_options(req.options);
   return req;
 }
 
@@ -370,32 +364,6 @@ void run(const EpisodeRequest& req, Episode* episode) {
 }
 
 }  // namespace
-
-EpisodeOptions scaled_for(const bis::v1::Scenario& scenario,
-                          EpisodeOptions options) {
-  const double f = scenario.length_scale();
-  if (!std::isfinite(f) || f < 0)
-    throw std::invalid_argument(
-        "length_scale: expected a finite number >= 0 (0: unset, 1)");
-  if (f == 0 || f == 1) return options;
-  options.goal_distance *= f;
-  options.goal_speed *= f;
-  options.safe_distance *= f;
-  options.score_distance *= f;
-  return options;
-}
-
-EpisodeOptions episode_options(const bis::v1::Options& options) {
-  EpisodeOptions out;
-  out.ground_truth = options.estimation() == bis::v1::Options::GROUND_TRUTH;
-  out.paper_safety = options.safety_score() == bis::v1::Options::PAPER;
-  out.interactive = options.human_mode() == bis::v1::Options::INTERACTIVE;
-  out.bis_lookahead = options.frame_timing() == bis::v1::Options::BIS_LOOKAHEAD;
-  out.trace = options.trace();
-  if (out.interactive && out.bis_lookahead)
-    throw std::invalid_argument(kLookaheadInteractive);
-  return out;
-}
 
 Episode run_episode(const EpisodeRequest& request) {
   Episode episode;

@@ -13,7 +13,7 @@
 #include "bis/scenario.pb.h"
 #include "geometry/closest_points.h"
 #include "sim/agent.h"
-#include "sim/episode.h"
+#include "sim/episode_request.h"
 #include "sim/random_stream.h"
 
 namespace bis::host {
