@@ -5,10 +5,8 @@
 #include <boost/random/uniform_int_distribution.hpp>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <numeric>
 #include <stdexcept>
-#include <tuple>
 #include <utility>
 
 #include "analysis/hybrid_score.h"
@@ -167,6 +165,259 @@ double interpolate(double x0, double x1, double frac) {
   return frac == 0 ? x0 : x0 + frac * (x1 - x0);
 }
 
+// What every phase of analyze_uncertainty reads: the sizes (S scenarios,
+// C configurations, M methods, R resamples), the tables, and the methods'
+// points, which each phase refills for its weight vectors.
+struct Model {
+  const ModelSamples& samples;
+  const UncertaintyOptions& options;
+  int S = 0, C = 0, M = 0, R = 0;
+  Tables data;
+  std::vector<std::vector<TradeoffPoint>> points;
+  // The configurations the efficiency-safety correlation runs over: the
+  // complete ones.
+  std::vector<int> complete;
+};
+
+Model prepare(const ModelSamples& samples, const UncertaintyOptions& options) {
+  Model m{samples, options};
+  m.S = validate(samples, options);
+  m.C = static_cast<int>(samples.method_of.size());
+  m.M = static_cast<int>(samples.methods.size());
+  m.R = options.resamples;
+  m.data = tables(samples, m.S);
+  m.points = method_points(samples);
+  for (int c = 0; c < m.C; ++c)
+    if (samples.complete[c]) m.complete.push_back(c);
+  return m;
+}
+
+// Method m's hybrid score under `means`.
+HybridScore method_score(Model& model, int m, const Means& means) {
+  fill(model.points[m], means.efficiency.data(), means.collisions.data(),
+       means.safety.data());
+  return hybrid_score(model.points[m], HybridRule::kBis);
+}
+
+// Phase 1, the point estimates: every configuration's means, every
+// method's hybrid score and the correlation on all scenarios, all weights
+// 1, through the same code as the resamples.
+void estimate_points(Model& model, ModelUncertainty* out) {
+  const ModelSamples& samples = model.samples;
+  Means means(model.C);
+  const std::vector<double> ones(model.S, 1.0);
+  weighted_means(ones.data(), model.S, model.data, means);
+  out->configurations.resize(model.C);
+  for (int c = 0; c < model.C; ++c) {
+    auto& cu = out->configurations[c];
+    cu.method = samples.method_of[c];
+    cu.configuration = samples.configuration[c];
+    cu.complete = samples.complete[c];
+    cu.efficiency = means.efficiency[c];
+    cu.collisions = means.collisions[c];
+    cu.safety = means.safety[c];
+  }
+  out->methods.resize(model.M);
+  for (int m = 0; m < model.M; ++m) {
+    out->methods[m].method = samples.methods[m];
+    const HybridScore hs = method_score(model, m, means);
+    out->methods[m].score = hs.value;
+    out->methods[m].score_configuration = hs.configuration;
+  }
+  out->efficiency_safety_correlation =
+      pearson(means.efficiency.data(), means.safety.data(), model.complete);
+}
+
+// The resamples as multiplicities, drawn once for the whole model (S
+// scenario indices per resample, in resample order; bootstrap_weights,
+// which the equal-safety comparison draws too, to be paired with these)
+// and kept both resample-major, [r * S + s], and scenario-major,
+// [s * R + r].
+struct Resamples {
+  std::vector<double> by_resample, by_scenario;
+};
+
+// Phase 2: the draws.
+Resamples draw_resamples(const Model& model) {
+  const int S = model.S, R = model.R;
+  Resamples w;
+  w.by_resample = bootstrap_weights(S, R, model.options.seed);
+  w.by_scenario.resize(w.by_resample.size());
+  for (int r = 0; r < R; ++r)
+    for (int s = 0; s < S; ++s)
+      w.by_scenario[static_cast<size_t>(s) * R + r] =
+          w.by_resample[static_cast<size_t>(r) * S + s];
+  return w;
+}
+
+// Phase 3, the resampled statistics: returns every method's hybrid score in
+// every resample, [r * M + m] (kNull for a null score), and sets the
+// correlation's interval and P(negative) from the same means. Only the
+// scores are kept: a C x R table of means would be megabytes written once
+// and read once.
+std::vector<double> resample(Model& model, const Resamples& w,
+                             ModelUncertainty* out) {
+  const int S = model.S, M = model.M, R = model.R;
+  Means means(model.C);  // reused for every resample
+  std::vector<double> boot_score(static_cast<size_t>(R) * M);
+  std::vector<double> boot_correlation;
+  boot_correlation.reserve(model.complete.size() >= 3 ? R : 0);
+  int negative_correlation = 0;
+  for (int r = 0; r < R; ++r) {
+    weighted_means(w.by_resample.data() + static_cast<size_t>(r) * S, S,
+                   model.data, means);
+    for (int m = 0; m < M; ++m)
+      boot_score[static_cast<size_t>(r) * M + m] =
+          method_score(model, m, means).value.value_or(kNull);
+    if (const auto rho = pearson(means.efficiency.data(), means.safety.data(),
+                                 model.complete)) {
+      boot_correlation.push_back(*rho);
+      negative_correlation += *rho < 0;
+    }
+  }
+  out->correlation_resamples = static_cast<int>(boot_correlation.size());
+  if (!boot_correlation.empty()) {
+    out->p_negative_correlation = static_cast<double>(negative_correlation) /
+                                  static_cast<double>(boot_correlation.size());
+    out->correlation_interval =
+        percentile_interval(boot_correlation, model.options.level);
+  }
+  return boot_score;
+}
+
+// Phase 4, the configuration intervals: each configuration's R resampled
+// means again, now vectorised over the resamples (the same sums in the same
+// scenario order, so the same means the scores were computed from).
+void configuration_intervals(const Model& model, const Resamples& w,
+                             ModelUncertainty* out) {
+  const int S = model.S, C = model.C, R = model.R;
+  std::vector<double> scratch(R);
+  for (int c = 0; c < C; ++c) {
+    auto& cu = out->configurations[c];
+    const std::pair<const std::vector<double>*, Interval*> metrics[] = {
+        {&model.data.efficiency, &cu.efficiency_interval},
+        {&model.data.collisions, &cu.collisions_interval},
+        {&model.data.safety, &cu.safety_interval}};
+    for (const auto& [table, target] : metrics) {
+      std::fill(scratch.begin(), scratch.end(), 0.0);
+      for (int s = 0; s < S; ++s) {
+        const double x = (*table)[static_cast<size_t>(s) * C + c];
+        const double* ws = w.by_scenario.data() + static_cast<size_t>(s) * R;
+        for (int r = 0; r < R; ++r) scratch[r] += ws[r] * x;
+      }
+      for (int r = 0; r < R; ++r) scratch[r] /= S;
+      *target = percentile_interval(scratch, model.options.level);
+    }
+  }
+}
+
+// Phase 5, the methods' probabilities from the resampled scores: the
+// score's interval over the non-null resamples, P(null), P(best) and the
+// pairwise probabilities of improvement. P(best) from integer counts of the
+// resamples in which a method is among k tied best, summed as count / k
+// once at the end: no error accumulates over thousands of resamples (0.5 +
+// 0.25 gives 0.75, not 0.7500000001).
+void method_probabilities(const Model& model,
+                          const std::vector<double>& boot_score,
+                          ModelUncertainty* out) {
+  const int M = model.M, R = model.R;
+  std::vector<std::vector<int>> tied_best(M, std::vector<int>(M + 1, 0));
+  std::vector<std::vector<double>> wins(M, std::vector<double>(M, 0.0));
+  int no_method = 0;
+  for (int r = 0; r < R; ++r) {
+    const double* score = boot_score.data() + static_cast<size_t>(r) * M;
+    double best = kNull;
+    for (int m = 0; m < M; ++m) best = std::max(best, score[m]);
+    if (best == kNull) {
+      ++no_method;
+    } else {
+      int tied = 0;
+      for (int m = 0; m < M; ++m) tied += score[m] == best;
+      for (int m = 0; m < M; ++m)
+        if (score[m] == best) ++tied_best[m][tied];
+    }
+    for (int a = 0; a < M; ++a)
+      for (int b = 0; b < M; ++b)
+        wins[a][b] += score[a] > score[b]    ? 1.0
+                      : score[a] == score[b] ? 0.5
+                                             : 0.0;
+  }
+  out->p_no_method = static_cast<double>(no_method) / R;
+  out->p_improvement.assign(M, std::vector<double>(M, 0.0));
+  std::vector<double> scores;
+  for (int m = 0; m < M; ++m) {
+    auto& mu = out->methods[m];
+    scores.clear();
+    for (int r = 0; r < R; ++r) {
+      const double v = boot_score[static_cast<size_t>(r) * M + m];
+      if (v != kNull) scores.push_back(v);
+    }
+    mu.p_null = static_cast<double>(R - static_cast<int>(scores.size())) / R;
+    if (!scores.empty())
+      mu.score_interval = percentile_interval(scores, model.options.level);
+    double share = 0;
+    for (int k = 1; k <= M; ++k)
+      share += static_cast<double>(tied_best[m][k]) / k;
+    mu.p_best = share / R;
+    for (int b = 0; b < M; ++b) out->p_improvement[m][b] = wins[m][b] / R;
+  }
+}
+
+// Phase 6, the selection-corrected score. Each split is a random
+// permutation of the scenarios; its first floor(S/2) form half A, the rest
+// half B; each direction chooses on one half and scores on the other.
+void held_out_scores(Model& model, ModelUncertainty* out) {
+  const int S = model.S, C = model.C, M = model.M;
+  const UncertaintyOptions& options = model.options;
+  if (S < 2 || options.splits <= 0) return;
+  const int half = S / 2;
+  const int cases = 2 * options.splits;
+  out->held_out_cases = cases;
+  boost::random::mt19937_64 engine(mix64(options.seed ^ kSplitStream));
+  std::vector<int> order(S);
+  std::vector<double> in_a(S), in_b(S);
+  Means on[2] = {Means(C), Means(C)};  // on half A, on half B
+  std::vector<std::vector<double>> held_eff(M);
+  std::vector<double> held_coll(M, 0.0);
+  for (auto& v : held_eff) v.reserve(cases);
+  for (int split = 0; split < options.splits; ++split) {
+    for (int s = 0; s < S; ++s) order[s] = s;
+    // Fisher-Yates with Boost's specified distribution (std::shuffle's
+    // algorithm differs between standard libraries).
+    for (int i = S - 1; i > 0; --i) {
+      boost::random::uniform_int_distribution<int> pick(0, i);
+      std::swap(order[i], order[pick(engine)]);
+    }
+    for (int i = 0; i < S; ++i) {
+      in_a[order[i]] = i < half ? 1.0 : 0.0;
+      in_b[order[i]] = i < half ? 0.0 : 1.0;
+    }
+    weighted_means(in_a.data(), half, model.data, on[0]);
+    weighted_means(in_b.data(), S - half, model.data, on[1]);
+    for (int choose = 0; choose < 2; ++choose) {
+      const Means& scored_on = on[1 - choose];
+      for (int m = 0; m < M; ++m) {
+        const HybridScore hs = method_score(model, m, on[choose]);
+        if (!hs.value) continue;
+        held_eff[m].push_back(scored_on.efficiency[hs.configuration]);
+        held_coll[m] += scored_on.collisions[hs.configuration];
+      }
+    }
+  }
+  for (int m = 0; m < M; ++m) {
+    auto& mu = out->methods[m];
+    auto& v = held_eff[m];
+    mu.held_out_p_null =
+        static_cast<double>(cases - static_cast<int>(v.size())) / cases;
+    if (v.empty()) continue;
+    double sum = 0;
+    for (double x : v) sum += x;
+    mu.held_out_efficiency = sum / static_cast<double>(v.size());
+    mu.held_out_collisions = held_coll[m] / static_cast<double>(v.size());
+    mu.held_out_interval = percentile_interval(v, options.level);
+  }
+}
+
 }  // namespace
 
 std::optional<double> pearson_correlation(const std::vector<double>& x,
@@ -257,312 +508,18 @@ double percentile(std::vector<double>& values, double p) {
 
 ModelUncertainty analyze_uncertainty(const ModelSamples& samples,
                                      const UncertaintyOptions& options) {
-  const int S = validate(samples, options);
-  const int C = static_cast<int>(samples.method_of.size());
-  const int M = static_cast<int>(samples.methods.size());
-  const int R = options.resamples;
-  const Tables data = tables(samples, S);
-  auto points = method_points(samples);
-  Means means(C);  // reused for every weight vector
-
+  Model model = prepare(samples, options);
   ModelUncertainty out;
   out.robot = samples.robot;
-  out.scenarios = C == 0 ? 0 : S;
-  out.resamples = R;
-
-  // Point estimates: all weights 1, through the same code as the resamples.
-  const std::vector<double> ones(S, 1.0);
-  weighted_means(ones.data(), S, data, means);
-  out.configurations.resize(C);
-  for (int c = 0; c < C; ++c) {
-    auto& cu = out.configurations[c];
-    cu.method = samples.method_of[c];
-    cu.configuration = samples.configuration[c];
-    cu.complete = samples.complete[c];
-    cu.efficiency = means.efficiency[c];
-    cu.collisions = means.collisions[c];
-    cu.safety = means.safety[c];
-  }
-  out.methods.resize(M);
-  for (int m = 0; m < M; ++m) {
-    out.methods[m].method = samples.methods[m];
-    fill(points[m], means.efficiency.data(), means.collisions.data(),
-         means.safety.data());
-    const HybridScore hs = hybrid_score(points[m], HybridRule::kBis);
-    out.methods[m].score = hs.value;
-    out.methods[m].score_configuration = hs.configuration;
-  }
-  // The configurations the efficiency-safety correlation runs over.
-  std::vector<int> complete;
-  for (int c = 0; c < C; ++c)
-    if (samples.complete[c]) complete.push_back(c);
-  out.efficiency_safety_correlation =
-      pearson(means.efficiency.data(), means.safety.data(), complete);
-
-  // The resamples as multiplicities, drawn once for the whole model (S
-  // scenario indices per resample, in resample order; bootstrap_weights,
-  // which the equal-safety comparison draws too, to be paired with these)
-  // and kept both resample-major, [r * S + s], and scenario-major,
-  // [s * R + r].
-  const std::vector<double> weights = bootstrap_weights(S, R, options.seed);
-  std::vector<double> weights_t(weights.size());
-  for (int r = 0; r < R; ++r)
-    for (int s = 0; s < S; ++s)
-      weights_t[static_cast<size_t>(s) * R + r] =
-          weights[static_cast<size_t>(r) * S + s];
-
-  // Every method's hybrid score in every resample, [r * M + m]. Only these
-  // are kept: a C x R table of means would be megabytes written once and
-  // read once. Alongside them, the efficiency-safety correlation of every
-  // resample in which it is defined, from the same means.
-  std::vector<double> boot_score(static_cast<size_t>(R) * M);
-  std::vector<double> boot_correlation;
-  boot_correlation.reserve(complete.size() >= 3 ? R : 0);
-  int negative_correlation = 0;
-  for (int r = 0; r < R; ++r) {
-    weighted_means(weights.data() + static_cast<size_t>(r) * S, S, data, means);
-    for (int m = 0; m < M; ++m) {
-      fill(points[m], means.efficiency.data(), means.collisions.data(),
-           means.safety.data());
-      const HybridScore hs = hybrid_score(points[m], HybridRule::kBis);
-      boot_score[static_cast<size_t>(r) * M + m] = hs.value.value_or(kNull);
-    }
-    if (const auto rho =
-            pearson(means.efficiency.data(), means.safety.data(), complete)) {
-      boot_correlation.push_back(*rho);
-      negative_correlation += *rho < 0;
-    }
-  }
-  out.correlation_resamples = static_cast<int>(boot_correlation.size());
-  if (!boot_correlation.empty()) {
-    out.p_negative_correlation = static_cast<double>(negative_correlation) /
-                                 static_cast<double>(boot_correlation.size());
-    out.correlation_interval =
-        percentile_interval(boot_correlation, options.level);
-  }
-
-  // Configuration intervals: each configuration's R resampled means again,
-  // now vectorised over the resamples (the same sums in the same scenario
-  // order, so the same means the scores above were computed from).
-  std::vector<double> scratch(R);
-  for (int c = 0; c < C; ++c) {
-    auto& cu = out.configurations[c];
-    const std::pair<const std::vector<double>*, Interval*> metrics[] = {
-        {&data.efficiency, &cu.efficiency_interval},
-        {&data.collisions, &cu.collisions_interval},
-        {&data.safety, &cu.safety_interval}};
-    for (const auto& [table, target] : metrics) {
-      std::fill(scratch.begin(), scratch.end(), 0.0);
-      for (int s = 0; s < S; ++s) {
-        const double x = (*table)[static_cast<size_t>(s) * C + c];
-        const double* w = weights_t.data() + static_cast<size_t>(s) * R;
-        for (int r = 0; r < R; ++r) scratch[r] += w[r] * x;
-      }
-      for (int r = 0; r < R; ++r) scratch[r] /= S;
-      *target = percentile_interval(scratch, options.level);
-    }
-  }
-
-  // Method scores: interval over the non-null resamples, P(null), P(best),
-  // and the pairwise probabilities of improvement.
-  // P(best) from integer counts of the resamples in which a method is among
-  // k tied best, summed as count / k once at the end: no error accumulates
-  // over thousands of resamples (0.5 + 0.25 gives 0.75, not 0.7500000001).
-  std::vector<std::vector<int>> tied_best(M, std::vector<int>(M + 1, 0));
-  std::vector<std::vector<double>> wins(M, std::vector<double>(M, 0.0));
-  int no_method = 0;
-  for (int r = 0; r < R; ++r) {
-    const double* score = boot_score.data() + static_cast<size_t>(r) * M;
-    double best = kNull;
-    for (int m = 0; m < M; ++m) best = std::max(best, score[m]);
-    if (best == kNull) {
-      ++no_method;
-    } else {
-      int tied = 0;
-      for (int m = 0; m < M; ++m) tied += score[m] == best;
-      for (int m = 0; m < M; ++m)
-        if (score[m] == best) ++tied_best[m][tied];
-    }
-    for (int a = 0; a < M; ++a)
-      for (int b = 0; b < M; ++b)
-        wins[a][b] += score[a] > score[b]    ? 1.0
-                      : score[a] == score[b] ? 0.5
-                                             : 0.0;
-  }
-  out.p_no_method = static_cast<double>(no_method) / R;
-  out.p_improvement.assign(M, std::vector<double>(M, 0.0));
-  for (int m = 0; m < M; ++m) {
-    auto& mu = out.methods[m];
-    scratch.clear();
-    for (int r = 0; r < R; ++r) {
-      const double v = boot_score[static_cast<size_t>(r) * M + m];
-      if (v != kNull) scratch.push_back(v);
-    }
-    mu.p_null = static_cast<double>(R - static_cast<int>(scratch.size())) / R;
-    if (!scratch.empty())
-      mu.score_interval = percentile_interval(scratch, options.level);
-    double share = 0;
-    for (int k = 1; k <= M; ++k)
-      share += static_cast<double>(tied_best[m][k]) / k;
-    mu.p_best = share / R;
-    for (int b = 0; b < M; ++b) out.p_improvement[m][b] = wins[m][b] / R;
-  }
-
-  // The selection-corrected score. Each split is a random permutation of
-  // the scenarios; its first floor(S/2) form half A, the rest half B.
-  if (S >= 2 && options.splits > 0) {
-    const int half = S / 2;
-    const int cases = 2 * options.splits;
-    out.held_out_cases = cases;
-    boost::random::mt19937_64 engine(mix64(options.seed ^ kSplitStream));
-    std::vector<int> order(S);
-    std::vector<double> in_a(S), in_b(S);
-    Means on[2] = {Means(C), Means(C)};  // on half A, on half B
-    std::vector<std::vector<double>> held_eff(M);
-    std::vector<double> held_coll(M, 0.0);
-    for (auto& v : held_eff) v.reserve(cases);
-    for (int split = 0; split < options.splits; ++split) {
-      for (int s = 0; s < S; ++s) order[s] = s;
-      // Fisher-Yates with Boost's specified distribution (std::shuffle's
-      // algorithm differs between standard libraries).
-      for (int i = S - 1; i > 0; --i) {
-        boost::random::uniform_int_distribution<int> pick(0, i);
-        std::swap(order[i], order[pick(engine)]);
-      }
-      for (int i = 0; i < S; ++i) {
-        in_a[order[i]] = i < half ? 1.0 : 0.0;
-        in_b[order[i]] = i < half ? 0.0 : 1.0;
-      }
-      weighted_means(in_a.data(), half, data, on[0]);
-      weighted_means(in_b.data(), S - half, data, on[1]);
-      for (int choose = 0; choose < 2; ++choose) {
-        const Means& chosen_on = on[choose];
-        const Means& scored_on = on[1 - choose];
-        for (int m = 0; m < M; ++m) {
-          fill(points[m], chosen_on.efficiency.data(),
-               chosen_on.collisions.data(), chosen_on.safety.data());
-          const HybridScore hs = hybrid_score(points[m], HybridRule::kBis);
-          if (!hs.value) continue;
-          held_eff[m].push_back(scored_on.efficiency[hs.configuration]);
-          held_coll[m] += scored_on.collisions[hs.configuration];
-        }
-      }
-    }
-    for (int m = 0; m < M; ++m) {
-      auto& mu = out.methods[m];
-      auto& v = held_eff[m];
-      mu.held_out_p_null =
-          static_cast<double>(cases - static_cast<int>(v.size())) / cases;
-      if (v.empty()) continue;
-      double sum = 0;
-      for (double x : v) sum += x;
-      mu.held_out_efficiency = sum / static_cast<double>(v.size());
-      mu.held_out_collisions = held_coll[m] / static_cast<double>(v.size());
-      mu.held_out_interval = percentile_interval(v, options.level);
-    }
-  }
+  out.scenarios = model.C == 0 ? 0 : model.S;
+  out.resamples = model.R;
+  estimate_points(model, &out);
+  const Resamples resamples = draw_resamples(model);
+  const std::vector<double> scores = resample(model, resamples, &out);
+  configuration_intervals(model, resamples, &out);
+  method_probabilities(model, scores, &out);
+  held_out_scores(model, &out);
   return out;
-}
-
-std::vector<ModelSamples> model_samples(const bis::v1::ResultFile& result) {
-  const int C = result.configurations_size();
-  const int S = result.scenarios_size();
-  const uint32_t R = result.replications() == 0 ? 1 : result.replications();
-
-  std::map<std::string, int> scenario_index;
-  for (int s = 0; s < S; ++s)
-    if (!scenario_index.emplace(result.scenarios(s), s).second)
-      throw AnalysisError("scenarios[" + std::to_string(s) + "]: \"" +
-                          result.scenarios(s) + "\" repeats an earlier name");
-
-  // Sums over OK replications per (configuration, scenario), [c * S + s].
-  const size_t cells = static_cast<size_t>(C) * S;
-  std::vector<double> sum_eff(cells, 0.0), sum_coll(cells, 0.0),
-      sum_safe(cells, 0.0);
-  std::vector<uint32_t> ok(cells, 0), seen(cells, 0);
-  std::vector<bool> any_failed(C, false);
-  // (configuration, scenario, replication) of every episode, to find
-  // repeats without a table of all C x S x R slots.
-  std::vector<std::tuple<uint32_t, int, uint32_t, int>> keys;
-  keys.reserve(result.episodes_size());
-  for (int i = 0; i < result.episodes_size(); ++i) {
-    const auto& e = result.episodes(i);
-    const std::string field = "episodes[" + std::to_string(i) + "]";
-    if (e.configuration() >= static_cast<uint32_t>(C))
-      throw AnalysisError(
-          field + ".configuration: " + std::to_string(e.configuration()) +
-          " is out of range (" + std::to_string(C) + " configurations)");
-    const auto it = scenario_index.find(e.scenario());
-    if (it == scenario_index.end())
-      throw AnalysisError(field + ".scenario: \"" + e.scenario() +
-                          "\" is not in scenarios");
-    if (e.replication() >= R)
-      throw AnalysisError(
-          field + ".replication: " + std::to_string(e.replication()) +
-          " is out of range (" + std::to_string(R) + " replications)");
-    keys.emplace_back(e.configuration(), it->second, e.replication(), i);
-    const size_t cell = static_cast<size_t>(e.configuration()) * S + it->second;
-    ++seen[cell];
-    if (e.status() != bis::v1::Episode::OK) {
-      any_failed[e.configuration()] = true;
-      continue;
-    }
-    ++ok[cell];
-    sum_eff[cell] += e.metrics().efficiency();
-    sum_coll[cell] += e.metrics().collisions();
-    sum_safe[cell] += e.metrics().safety();
-  }
-  std::sort(keys.begin(), keys.end());
-  for (size_t i = 1; i < keys.size(); ++i) {
-    const auto& [c, s, r, index] = keys[i];
-    const auto& [pc, ps, pr, pindex] = keys[i - 1];
-    if (c == pc && s == ps && r == pr)
-      throw AnalysisError("episodes[" + std::to_string(index) +
-                          "]: configuration " + std::to_string(c) +
-                          ", scenario \"" + result.scenarios(s) +
-                          "\", replication " + std::to_string(r) +
-                          " repeats episodes[" + std::to_string(pindex) + "]");
-  }
-
-  std::vector<ModelSamples> models;
-  std::map<std::string, size_t> model_index;
-  std::vector<std::map<std::string, int>> method_index;
-  for (int c = 0; c < C; ++c) {
-    const auto& config = result.configurations(c);
-    auto [mit, new_model] = model_index.emplace(config.robot(), models.size());
-    if (new_model) {
-      models.emplace_back();
-      models.back().robot = config.robot();
-      method_index.emplace_back();
-    }
-    ModelSamples& model = models[mit->second];
-    const std::string label = method_label(config);
-    auto [it, new_method] = method_index[mit->second].emplace(
-        label, static_cast<int>(model.methods.size()));
-    if (new_method) model.methods.push_back(label);
-
-    const size_t first = static_cast<size_t>(c) * S;
-    bool has_data = false, all_present = true;
-    for (int s = 0; s < S; ++s) {
-      has_data = has_data || ok[first + s] > 0;
-      all_present = all_present && seen[first + s] == R;
-    }
-    if (!has_data) continue;
-    model.method_of.push_back(it->second);
-    model.complete.push_back(all_present && !any_failed[c]);
-    model.configuration.push_back(c);
-    auto& eff = model.efficiency.emplace_back(S, 0.0);
-    auto& coll = model.collisions.emplace_back(S, 0.0);
-    auto& safe = model.safety.emplace_back(S, 0.0);
-    for (int s = 0; s < S; ++s) {
-      const uint32_t n = ok[first + s];
-      if (n == 0) continue;  // no OK replication: the cell stays 0
-      eff[s] = sum_eff[first + s] / n;
-      coll[s] = sum_coll[first + s] / n;
-      safe[s] = sum_safe[first + s] / n;
-    }
-  }
-  return models;
 }
 
 }  // namespace bis::host
