@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "bis/result.pb.h"
+#include "io/little_endian.h"
 #include "io/proto_io.h"
 #include "support/command.hpp"
 
@@ -31,6 +32,24 @@ bis::v1::Episode episode(const std::string& scenario, double efficiency) {
   e.set_status(bis::v1::Episode::OK);
   e.mutable_metrics()->set_efficiency(efficiency);
   return e;
+}
+
+// The records' framing: least significant byte first, whatever the host's
+// byte order, and the IEEE CRC-32 (its check value for "123456789").
+TEST(Journal, FramingIsLittleEndianWithIeeeCrc) {
+  std::string bytes;
+  put_u32(&bytes, 0x04030201u);
+  put_u64(&bytes, 0x0c0b0a0908070605ull);
+  EXPECT_EQ(bytes, std::string("\x01\x02\x03\x04\x05\x06\x07\x08\x09\x0a"
+                               "\x0b\x0c",
+                               12));
+  EXPECT_EQ(get_u32(bytes.data()), 0x04030201u);
+  EXPECT_EQ(get_u64(bytes.data() + 4), 0x0c0b0a0908070605ull);
+  std::string high;
+  put_u32(&high, 0xfffffffeu);
+  EXPECT_EQ(get_u32(high.data()), 0xfffffffeu);
+  EXPECT_EQ(crc32("123456789"), 0xcbf43926u);
+  EXPECT_EQ(crc32(""), 0u);
 }
 
 TEST(Journal, ResumeKeepsIntactRecordsAndDropsATornTail) {

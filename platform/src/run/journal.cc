@@ -4,12 +4,13 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <array>
+#include <boost/crc.hpp>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 
+#include "io/little_endian.h"
 #include "io/proto_io.h"
 
 namespace bis::host {
@@ -19,17 +20,6 @@ constexpr char kMagic[] = "BISJOURNAL1\n";
 constexpr size_t kMagicSize = sizeof(kMagic) - 1;
 // Syncs are batched: at most one per this interval while appending.
 constexpr auto kSyncInterval = std::chrono::milliseconds(50);
-
-void put_u32(std::string* out, uint32_t v) {
-  for (int i = 0; i < 4; ++i) out->push_back(static_cast<char>(v >> (8 * i)));
-}
-
-uint32_t get_u32(const char* p) {
-  uint32_t v = 0;
-  for (int i = 0; i < 4; ++i)
-    v |= static_cast<uint32_t>(static_cast<unsigned char>(p[i])) << (8 * i);
-  return v;
-}
 
 void write_all(int fd, const std::string& data,
                const std::filesystem::path& path) {
@@ -58,18 +48,9 @@ void sync_dir(const std::filesystem::path& path) {
 }  // namespace
 
 uint32_t crc32(const std::string& data) {
-  static const auto table = [] {
-    std::array<uint32_t, 256> t{};
-    for (uint32_t i = 0; i < 256; ++i) {
-      uint32_t c = i;
-      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      t[i] = c;
-    }
-    return t;
-  }();
-  uint32_t c = 0xFFFFFFFFu;
-  for (unsigned char b : data) c = table[(c ^ b) & 0xFF] ^ (c >> 8);
-  return c ^ 0xFFFFFFFFu;
+  boost::crc_32_type crc;
+  crc.process_bytes(data.data(), data.size());
+  return crc.checksum();
 }
 
 std::filesystem::path Journal::path_for(const std::filesystem::path& out) {

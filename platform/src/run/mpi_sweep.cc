@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "io/little_endian.h"
 #include "io/proto_io.h"
 #include "run/execute.h"
 
@@ -58,23 +59,16 @@ void send(const std::string& bytes, int dest, int tag) {
 }
 
 std::string encode_chunk(const std::vector<size_t>& chunk) {
-  std::string out(chunk.size() * 8, '\0');
-  for (size_t i = 0; i < chunk.size(); ++i)
-    for (int b = 0; b < 8; ++b)
-      out[8 * i + b] =
-          static_cast<char>(static_cast<uint64_t>(chunk[i]) >> (8 * b));
+  std::string out;
+  out.reserve(chunk.size() * 8);
+  for (const size_t k : chunk) put_u64(&out, k);
   return out;
 }
 
 std::vector<size_t> decode_chunk(const std::string& bytes) {
   std::vector<size_t> chunk(bytes.size() / 8);
-  for (size_t i = 0; i < chunk.size(); ++i) {
-    uint64_t v = 0;
-    for (int b = 0; b < 8; ++b)
-      v |= static_cast<uint64_t>(static_cast<unsigned char>(bytes[8 * i + b]))
-           << (8 * b);
-    chunk[i] = static_cast<size_t>(v);
-  }
+  for (size_t i = 0; i < chunk.size(); ++i)
+    chunk[i] = static_cast<size_t>(get_u64(bytes.data() + 8 * i));
   return chunk;
 }
 
@@ -149,10 +143,7 @@ bis::v1::ResultFile coordinate(const MpiSession& session, const RunPlan& plan,
     if (request.size() < 4)
       throw std::runtime_error("MPI: short request from rank " +
                                std::to_string(from));
-    int jobs = 0;
-    for (int b = 0; b < 4; ++b)
-      jobs |= static_cast<int>(static_cast<unsigned char>(request[b]))
-              << (8 * b);
+    const int jobs = static_cast<int>(get_u32(request.data()));
     bis::v1::ResultFile batch;
     if (!batch.ParseFromArray(request.data() + 4,
                               static_cast<int>(request.size() - 4)) ||
@@ -182,10 +173,8 @@ bis::v1::ResultFile coordinate(const MpiSession& session, const RunPlan& plan,
 void work(const RunPlan& plan, const ExecuteOptions& options) {
   bis::v1::ResultFile batch;
   for (;;) {
-    std::string request(4, '\0');
-    for (int b = 0; b < 4; ++b)
-      request[b] =
-          static_cast<char>(static_cast<uint32_t>(options.jobs) >> (8 * b));
+    std::string request;
+    put_u32(&request, static_cast<uint32_t>(options.jobs));
     request += serialize_deterministic(batch);
     send(request, 0, kTagRequest);
     const std::vector<size_t> chunk =

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "io/little_endian.h"
 #include "io/proto_io.h"
 #include "loader/params.h"
 #include "sim/random_stream.h"
@@ -50,17 +51,6 @@ bool read_exact(int fd, void* data, size_t size) {
     size -= static_cast<size_t>(n);
   }
   return true;
-}
-
-void put_u32(std::string* out, uint32_t v) {
-  for (int i = 0; i < 4; ++i) out->push_back(static_cast<char>(v >> (8 * i)));
-}
-
-uint32_t get_u32(const char* p) {
-  uint32_t v = 0;
-  for (int i = 0; i < 4; ++i)
-    v |= static_cast<uint32_t>(static_cast<unsigned char>(p[i])) << (8 * i);
-  return v;
 }
 
 void put_frame(std::string* out, const std::string& payload) {
@@ -263,8 +253,7 @@ void run_isolated(const RunPlan& plan, const std::vector<size_t>& todo,
       w.started = Clock::now();
       w.deadline = w.started + limit;
       std::string task;
-      put_u32(&task, static_cast<uint32_t>(w.task & 0xffffffffu));
-      put_u32(&task, static_cast<uint32_t>(uint64_t{w.task} >> 32));
+      put_u64(&task, w.task);
       write_all(w.to, task.data(), task.size());
     }
     fds.clear();
@@ -366,8 +355,8 @@ int worker_main(const std::string& plugins, int in_fd, int out_fd) {
     if (needs_human_agents(plan)) plan.human = default_human(registry);
     char task[8];
     while (read_exact(in_fd, task, sizeof(task))) {
-      // The task is the episode's global index, low 32 bits first.
-      const size_t k = get_u32(task) | (uint64_t{get_u32(task + 4)} << 32);
+      // The task is the episode's global index (put_u64).
+      const size_t k = get_u64(task);
       const bis::v1::Episode e = run_episode(episode_request(plan, k));
       std::string out;
       put_frame(&out, serialize_deterministic(e));
