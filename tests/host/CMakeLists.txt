@@ -54,7 +54,8 @@ foreach(t diff export)
                 $<$<STREQUAL:${t},diff>:diff_cli_test.cc> LIBS bis_host
                 LABELS host_${t})
   target_compile_definitions(host_${t}_test PRIVATE
-                             BIS_BINARY="$<TARGET_FILE:bis>")
+    BIS_BINARY="$<TARGET_FILE:bis>"
+    BIS_TEST_SCRATCH="${CMAKE_BINARY_DIR}/tests/scratch")
   add_dependencies(host_${t}_test bis)
 endforeach()
 # The result format: a committed format-1 file read by diff, export, report.

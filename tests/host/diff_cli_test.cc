@@ -2,38 +2,20 @@
 // codes (0 same, 1 differs, 2 unreadable or usage) and its messages.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "host/result_fixture.hpp"
 #include "io/proto_io.h"
+#include "support/command.hpp"
 
 namespace bis::host {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
-
-Outcome run_bis(const std::string& args) {
-  const std::string command = std::string(BIS_BINARY) + " " + args + " 2>&1";
-  Outcome out{-1, ""};
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return out;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0)
-    out.output.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
+using bis::testing::run_bis;
 
 class DiffCli : public ::testing::Test {
  protected:

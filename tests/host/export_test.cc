@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
 #include <charconv>
 #include <cstdio>
 #include <cstring>
@@ -21,6 +20,8 @@
 #include "export/table_format.h"
 #include "host/result_fixture.hpp"
 #include "io/proto_io.h"
+#include "support/command.hpp"
+#include "support/text.hpp"
 
 namespace bis::host {
 namespace {
@@ -245,28 +246,10 @@ TEST(ExportTable, BadConfigurationIndexNamesTheField) {
   }
 }
 
-struct Outcome {
-  int exit_code;
-  std::string output;
-};
-
-Outcome run_bis(const std::string& args) {
-  const std::string command = std::string(BIS_BINARY) + " " + args + " 2>&1";
-  Outcome out{-1, ""};
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return out;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0)
-    out.output.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
+using bis::testing::run_bis;
 
 std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), {}};
+  return bis::testing::read_file(path.string());
 }
 
 TEST(ExportCli, StdoutOutAndForce) {
