@@ -59,6 +59,16 @@ def tracked_files(root):
     return files
 
 
+class OnDisk:
+    """Membership test for files that exist under root, tracked or not."""
+
+    def __init__(self, root):
+        self.root = root
+
+    def __contains__(self, path):
+        return os.path.isfile(os.path.join(self.root, path))
+
+
 def folder_of(path):
     """The layer table's folder for a file: platform/src/<part>,
     platform/include/bis, platform/tools, plugins/<kind>/<name>,
@@ -227,8 +237,12 @@ def main(argv):
                 continue
             target = resolve(m.group(1), path, tracked)
             if target is None:
-                problems.append(f"{path}:{number}: #include \"{m.group(1)}\" "
-                                "names no tracked file")
+                untracked = resolve(m.group(1), path, OnDisk(root))
+                problems.append(
+                    f"{path}:{number}: #include \"{m.group(1)}\" names no "
+                    "tracked file" +
+                    (f" ({untracked} exists: not added to git?)"
+                     if untracked else ""))
                 continue
             to = folder_of(target)
             if to == folder:
