@@ -55,6 +55,7 @@ if(BIS_BUILD_HOST)
   find_package(fcl REQUIRED)
   find_package(Protobuf REQUIRED)
   find_package(gflags REQUIRED)
+  find_package(nlohmann_json 3.9 REQUIRED)  # ordered_json
   if(BIS_WITH_MPI)
     find_package(MPI REQUIRED COMPONENTS C)
   endif()

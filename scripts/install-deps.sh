@@ -19,6 +19,7 @@ packages=(
   libfcl-dev libccd-dev liboctomap-dev
   libprotobuf-dev protobuf-compiler
   libgflags-dev
+  nlohmann-json3-dev
   liburdfdom-dev liborocos-kdl-dev libkdl-parser-dev
   libgtest-dev libgmock-dev
   libbenchmark-dev

@@ -34,6 +34,7 @@ add_library(bis_host STATIC
   export/result_table.cc
   export/table_format.cc
   geometry/closest_points.cc
+  io/json.cc
   io/proto_io.cc
   loader/content_hash.cc
   loader/instances.cc
@@ -81,7 +82,8 @@ endif()
 target_include_directories(bis_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(bis_host PUBLIC bis::sdk bis_proto Boost::filesystem
-                      fcl ${CMAKE_DL_LIBS} Threads::Threads)
+                      fcl nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
+                      Threads::Threads)
 # three.js, embedded for the replay's 3-D view (report/web_assets.h).
 include(${PROJECT_SOURCE_DIR}/cmake/EmbedWeb.cmake)
 bis_add_web_assets(bis_web_assets)

@@ -3,10 +3,14 @@
 #include <gflags/gflags.h>
 
 #include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "analysis/method_analysis.h"
 #include "analysis/track_analysis.h"
 #include "command.h"
+#include "io/json.h"
 #include "io/proto_io.h"
 #include "results/result_format.h"
 
@@ -25,11 +29,16 @@ std::string score(const host::HybridScore& s) {
   return s.value ? number(*s.value) : "null";
 }
 
-std::string json_score(const host::HybridScore& s,
-                       const bis::v1::ResultFile& r) {
-  if (!s.value) return "null";
-  return "{\"value\": " + number(*s.value) + ", \"configuration\": \"" +
-         r.configurations(s.configuration).id() + "\"}";
+// A number as `number` prints it, as JSON (null for none).
+host::Json json_value(const std::optional<double>& v) {
+  return v ? host::json_decimal(number(*v)) : host::Json(nullptr);
+}
+
+host::Json json_score(const host::HybridScore& s,
+                      const bis::v1::ResultFile& r) {
+  if (!s.value) return nullptr;
+  return {{"value", json_value(s.value)},
+          {"configuration", r.configurations(s.configuration).id()}};
 }
 
 void print_text(const bis::v1::ResultFile& r,
@@ -52,83 +61,78 @@ void print_text(const bis::v1::ResultFile& r,
   }
 }
 
-std::string json_interval(const host::Interval& iv) {
-  return "[" + number(iv.lo) + ", " + number(iv.hi) + "]";
+host::Json json_interval(const host::Interval& iv) {
+  return {json_value(iv.lo), json_value(iv.hi)};
 }
 
-std::string json_optional(const std::optional<double>& v) {
-  return v ? number(*v) : "null";
+host::Json json_interval(const std::optional<host::Interval>& iv) {
+  return iv ? json_interval(*iv) : host::Json(nullptr);
 }
 
 // The bootstrap statistics of a method (analysis/uncertainty.h).
-std::string json_uncertainty(const host::TrackModel& model,
-                             const host::TrackEntry& e) {
+host::Json json_uncertainty(const host::TrackModel& model,
+                            const host::TrackEntry& e) {
   const host::MethodUncertainty* u = e.uncertainty;
-  if (u == nullptr) return "null";
-  std::string out =
-      "{\"score_interval\": " +
-      (u->score_interval ? json_interval(*u->score_interval) : "null") +
-      ", \"p_null\": " + number(u->p_null) +
-      ", \"p_best\": " + number(u->p_best) +
-      ", \"held_out\": " + json_optional(u->held_out_efficiency) +
-      ", \"held_out_interval\": " +
-      (u->held_out_interval ? json_interval(*u->held_out_interval) : "null") +
-      ", \"held_out_p_null\": " + number(u->held_out_p_null) +
-      ", \"held_out_collisions\": " + json_optional(u->held_out_collisions) +
-      ", \"p_improvement\": {";
+  if (u == nullptr) return nullptr;
+  host::Json p_improvement = host::Json::object();
   const auto& methods = model.uncertainty->methods;
   const size_t a = u - methods.data();
   for (size_t b = 0; b < methods.size(); ++b)
-    out += (b ? ", \"" : "\"") + methods[b].method +
-           "\": " + number(model.uncertainty->p_improvement[a][b]);
-  return out + "}}";
+    p_improvement[methods[b].method] =
+        json_value(model.uncertainty->p_improvement[a][b]);
+  return {{"score_interval", json_interval(u->score_interval)},
+          {"p_null", json_value(u->p_null)},
+          {"p_best", json_value(u->p_best)},
+          {"held_out", json_value(u->held_out_efficiency)},
+          {"held_out_interval", json_interval(u->held_out_interval)},
+          {"held_out_p_null", json_value(u->held_out_p_null)},
+          {"held_out_collisions", json_value(u->held_out_collisions)},
+          {"p_improvement", std::move(p_improvement)}};
 }
 
+// One method per line: an array of {robot, method, hybrid, strict,
+// frontier_area, uncertainty, points, frontier}.
 void print_json(const bis::v1::ResultFile& r, const host::TrackAnalysis& t) {
-  std::printf("[");
-  bool first = true;
+  std::vector<std::string> lines;
   for (const auto& model : t.models) {
     const auto& robot = *model.robot;
-    // Per configuration: its means' bootstrap intervals.
-    auto intervals = [&](int configuration) -> std::string {
-      for (const auto& c : model.uncertainty->configurations)
-        if (c.configuration == configuration)
-          return ", \"efficiency_interval\": " +
-                 json_interval(c.efficiency_interval) +
-                 ", \"collisions_interval\": " +
-                 json_interval(c.collisions_interval) +
-                 ", \"safety_interval\": " + json_interval(c.safety_interval);
-      return "";
+    auto points = [&](const std::vector<host::TradeoffPoint>& ps) {
+      host::Json out = host::Json::array();
+      for (const auto& p : ps) {
+        host::Json point = {
+            {"safety", json_value(p.safety)},
+            {"efficiency", json_value(p.efficiency)},
+            {"collisions", json_value(p.collisions)},
+            {"configuration", r.configurations(p.configuration).id()}};
+        // Its means' bootstrap intervals.
+        for (const auto& c : model.uncertainty->configurations)
+          if (c.configuration == p.configuration) {
+            point["efficiency_interval"] = json_interval(c.efficiency_interval);
+            point["collisions_interval"] = json_interval(c.collisions_interval);
+            point["safety_interval"] = json_interval(c.safety_interval);
+            break;
+          }
+        out.push_back(std::move(point));
+      }
+      return out;
     };
     for (const auto& e : model.entries) {
       const auto& m = *e.method;
-      std::printf(
-          "%s\n  {\"robot\": \"%s\", \"method\": \"%s\", "
-          "\"hybrid\": %s, \"strict\": %s, \"frontier_area\": %s, "
-          "\"uncertainty\": %s, \"points\": [",
-          first ? "" : ",", robot.robot.c_str(), m.controller_label.c_str(),
-          json_score(m.hybrid, r).c_str(), json_score(m.strict, r).c_str(),
-          m.frontier_area ? number(*m.frontier_area).c_str() : "null",
-          json_uncertainty(model, e).c_str());
-      first = false;
-      auto points = [&](const std::vector<host::TradeoffPoint>& ps) {
-        for (size_t i = 0; i < ps.size(); ++i)
-          std::printf(
-              "%s{\"safety\": %s, \"efficiency\": %s, "
-              "\"collisions\": %s, \"configuration\": \"%s\"%s}",
-              i ? ", " : "", number(ps[i].safety).c_str(),
-              number(ps[i].efficiency).c_str(),
-              number(ps[i].collisions).c_str(),
-              r.configurations(ps[i].configuration).id().c_str(),
-              intervals(ps[i].configuration).c_str());
-      };
-      points(m.points);
-      std::printf("], \"frontier\": [");
-      points(m.frontier);
-      std::printf("]}");
+      const host::Json method = {{"robot", robot.robot},
+                                 {"method", m.controller_label},
+                                 {"hybrid", json_score(m.hybrid, r)},
+                                 {"strict", json_score(m.strict, r)},
+                                 {"frontier_area", json_value(m.frontier_area)},
+                                 {"uncertainty", json_uncertainty(model, e)},
+                                 {"points", points(m.points)},
+                                 {"frontier", points(m.frontier)}};
+      lines.push_back("  " + host::json_text(method));
     }
   }
-  std::printf("\n]\n");
+  std::string out = "[";
+  for (size_t i = 0; i < lines.size(); ++i)
+    out += (i ? ",\n" : "\n") + lines[i];
+  std::printf("%s\n]\n", out.c_str());
 }
 
 }  // namespace

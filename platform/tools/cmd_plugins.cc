@@ -5,6 +5,7 @@
 #include <string>
 
 #include "command.h"
+#include "io/json.h"
 #include "loader/params.h"
 #include "loader/plugin_registry.h"
 
@@ -14,75 +15,37 @@ DECLARE_string(format);
 namespace bis::tools {
 namespace {
 
-std::string json_string(const char* s) {
-  std::string out = "\"";
-  for (const char* c = s ? s : ""; *c; ++c) {
-    switch (*c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      default:
-        if (static_cast<unsigned char>(*c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof(buf), "\\u%04x", *c);
-          out += buf;
-        } else {
-          out += *c;
-        }
-    }
-  }
-  return out + "\"";
-}
-
-std::string json_number(double v) {
-  if (v == std::numeric_limits<double>::infinity()) return "\"inf\"";
-  if (v == -std::numeric_limits<double>::infinity()) return "\"-inf\"";
-  return host::format_number(v);
-}
+// A C string of a plugin's tables as JSON ("" for NULL).
+host::Json text(const char* s) { return s ? s : ""; }
 
 void print_json(const host::PluginRegistry& registry) {
-  std::printf("{\n  \"abi\": \"%u.%u\",\n  \"plugins\": [", BIS_ABI_MAJOR,
-              BIS_ABI_MINOR);
-  bool first = true;
+  host::Json plugins = host::Json::array();
   for (const auto& p : registry.plugins()) {
     const auto& info = *p.info;
-    std::printf(
-        "%s\n    {\"name\": %s, \"kind\": \"%s\", \"version\": %s, "
-        "\"summary\": %s, \"library\": %s, \"hash\": %s, "
-        "\"parameters\": [",
-        first ? "" : ",", json_string(info.name).c_str(),
-        std::string(host::kind_name(info.kind)).c_str(),
-        json_string(info.version).c_str(), json_string(info.summary).c_str(),
-        json_string(p.path.c_str()).c_str(),
-        json_string(p.content_hash.c_str()).c_str());
-    first = false;
+    host::Json params = host::Json::array();
     for (uint32_t i = 0; i < info.param_count; ++i) {
       const auto& d = info.params[i];
-      std::printf(
-          "%s\n      {\"name\": %s, \"type\": \"%s\", \"default\": %s, "
-          "\"min\": %s, \"max\": %s, ",
-          i ? "," : "", json_string(d.name).c_str(),
-          host::type_name(d.type).c_str(), json_number(d.default_value).c_str(),
-          json_number(d.min_value).c_str(), json_number(d.max_value).c_str());
-      if (d.type == BIS_PARAM_CHOICE) {
-        std::printf("\"choices\": [");
-        const auto choices = host::choices_of(d);
-        for (size_t c = 0; c < choices.size(); ++c)
-          std::printf("%s%s", c ? ", " : "",
-                      json_string(choices[c].c_str()).c_str());
-        std::printf("], ");
-      }
-      std::printf("\"doc\": %s}", json_string(d.doc).c_str());
+      host::Json param = {{"name", text(d.name)},
+                          {"type", host::type_name(d.type)},
+                          {"default", host::json_number(d.default_value)},
+                          {"min", host::json_number(d.min_value)},
+                          {"max", host::json_number(d.max_value)}};
+      if (d.type == BIS_PARAM_CHOICE) param["choices"] = host::choices_of(d);
+      param["doc"] = text(d.doc);
+      params.push_back(std::move(param));
     }
-    std::printf("%s]}", info.param_count ? "\n    " : "");
+    plugins.push_back({{"name", text(info.name)},
+                       {"kind", std::string(host::kind_name(info.kind))},
+                       {"version", text(info.version)},
+                       {"summary", text(info.summary)},
+                       {"library", p.path.string()},
+                       {"hash", p.content_hash},
+                       {"parameters", std::move(params)}});
   }
-  std::printf("\n  ]\n}\n");
+  const host::Json out = {{"abi", std::to_string(BIS_ABI_MAJOR) + "." +
+                                      std::to_string(BIS_ABI_MINOR)},
+                          {"plugins", std::move(plugins)}};
+  std::printf("%s\n", host::json_text(out, 2).c_str());
 }
 
 // Six significant digits: readable ranges (pi shows as 3.14159).

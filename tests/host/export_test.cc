@@ -3,22 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <charconv>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <map>
-#include <memory>
 #include <sstream>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include "export/result_table.h"
 #include "export/table_format.h"
 #include "host/result_fixture.hpp"
+#include "io/json.h"
 #include "io/proto_io.h"
 #include "support/command.hpp"
 #include "support/text.hpp"
@@ -90,138 +85,26 @@ TEST(ExportCsv, QuotingAndNonFiniteNumbers) {
             "a,\"b,c\"\n\"x\ny\",inf\n\" pad\",\nplain,18446744073709551615\n");
 }
 
-// A minimal JSON reader, enough to check that the output parses and holds
-// the expected structure and values.
-struct Json;
-using JsonObject = std::vector<std::pair<std::string, Json>>;
-using JsonArray = std::vector<Json>;
-struct Json {
-  std::variant<std::nullptr_t, bool, double, std::string,
-               std::shared_ptr<JsonArray>, std::shared_ptr<JsonObject>>
-      v;
-  const Json& at(const std::string& key) const {
-    for (const auto& [k, val] : *std::get<std::shared_ptr<JsonObject>>(v))
-      if (k == key) return val;
-    throw std::runtime_error("no key " + key);
-  }
-};
-
-class JsonReader {
- public:
-  explicit JsonReader(const std::string& text) : s_(text) {}
-  Json document() {
-    Json j = value();
-    skip();
-    if (i_ != s_.size()) fail("trailing text");
-    return j;
-  }
-
- private:
-  [[noreturn]] void fail(const std::string& what) {
-    throw std::runtime_error(what + " at " + std::to_string(i_));
-  }
-  void skip() {
-    while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_])))
-      ++i_;
-  }
-  void expect(char c) {
-    skip();
-    if (i_ >= s_.size() || s_[i_] != c) fail(std::string("expected ") + c);
-    ++i_;
-  }
-  bool consume(char c) {
-    skip();
-    if (i_ < s_.size() && s_[i_] == c) return ++i_, true;
-    return false;
-  }
-  std::string string() {
-    expect('"');
-    std::string out;
-    while (i_ < s_.size() && s_[i_] != '"') {
-      char c = s_[i_++];
-      if (static_cast<unsigned char>(c) < 0x20) fail("raw control character");
-      if (c == '\\') {
-        c = s_.at(i_++);
-        if (c == 'n') c = '\n';
-        if (c == 't') c = '\t';
-        if (c == 'r') c = '\r';
-        if (c == 'u') {
-          c = static_cast<char>(std::stoi(s_.substr(i_, 4), nullptr, 16));
-          i_ += 4;
-        }
-      }
-      out += c;
-    }
-    expect('"');
-    return out;
-  }
-  Json value() {
-    skip();
-    if (i_ >= s_.size()) fail("unexpected end");
-    const char c = s_[i_];
-    if (c == '{') {
-      ++i_;
-      auto obj = std::make_shared<JsonObject>();
-      if (!consume('}')) {
-        do {
-          std::string key = string();
-          expect(':');
-          obj->emplace_back(key, value());
-        } while (consume(','));
-        expect('}');
-      }
-      return {obj};
-    }
-    if (c == '[') {
-      ++i_;
-      auto arr = std::make_shared<JsonArray>();
-      if (!consume(']')) {
-        do arr->push_back(value());
-        while (consume(','));
-        expect(']');
-      }
-      return {arr};
-    }
-    if (c == '"') return {string()};
-    for (auto [word, j] :
-         {std::pair{"null", Json{nullptr}}, std::pair{"true", Json{true}},
-          std::pair{"false", Json{false}}}) {
-      if (s_.compare(i_, std::strlen(word), word) == 0) {
-        i_ += std::strlen(word);
-        return j;
-      }
-    }
-    double d;
-    const auto res = std::from_chars(s_.data() + i_, s_.data() + s_.size(), d);
-    if (res.ec != std::errc() || s_[i_] == '+') fail("bad value");
-    i_ = static_cast<size_t>(res.ptr - s_.data());
-    return {d};
-  }
-  const std::string& s_;
-  size_t i_ = 0;
-};
-
 TEST(ExportJson, ParsesAsAnArrayOfObjects) {
   const auto result = bis::test::small_result();
   const std::string text = to_json(episode_table(result));
-  const Json doc = JsonReader(text).document();
-  const auto& rows = *std::get<std::shared_ptr<JsonArray>>(doc.v);
+  const Json rows = Json::parse(text);  // throws on invalid JSON
+  ASSERT_TRUE(rows.is_array());
   ASSERT_EQ(rows.size(), 6u);
-  const auto& first = *std::get<std::shared_ptr<JsonObject>>(rows[0].v);
+  const Json& first = rows[0];
   ASSERT_EQ(first.size(), 23u);
-  EXPECT_EQ(first[0].first, "configuration");
-  EXPECT_EQ(std::get<std::string>(first[0].second.v),
-            "ball3d/ssa{d_min=2,eta=1}");
-  EXPECT_EQ(std::get<double>(rows[0].at("param:eta").v), 1);
-  EXPECT_TRUE(std::holds_alternative<std::nullptr_t>(
-      rows[0].at("robot_param:radius").v));
-  EXPECT_EQ(std::get<std::string>(rows[3].at("controller_label").v),
-            "bfm \"zb\"");
-  EXPECT_EQ(std::get<double>(rows[3].at("seed").v), 1010);
+  EXPECT_EQ(first.begin().key(), "configuration");
+  EXPECT_EQ(first.begin().value(), "ball3d/ssa{d_min=2,eta=1}");
+  EXPECT_EQ(rows[0].at("param:eta").get<double>(), 1);
+  EXPECT_TRUE(rows[0].at("robot_param:radius").is_null());
+  EXPECT_EQ(rows[3].at("controller_label"), "bfm \"zb\"");
+  EXPECT_EQ(rows[3].at("seed").get<uint64_t>(), 1010u);
   // Numbers come back bit for bit.
   for (int i = 0; i < 6; ++i)
-    EXPECT_EQ(std::get<double>(rows[i].at("safety").v),
+    EXPECT_EQ(rows[i].at("safety").get<double>(),
               result.episodes(i).metrics().safety());
+  // One row per line.
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 8);
   EXPECT_EQ(to_json(Table{{"a"}, {}}), "[]\n");
 }
 
@@ -230,7 +113,12 @@ TEST(ExportJson, NonFiniteNumbersAndEscapes) {
   t.columns = {"x", "s"};
   t.rows = {
       {std::numeric_limits<double>::quiet_NaN(), std::string("a\tb\x01")}};
-  EXPECT_EQ(to_json(t), "[\n{\"x\": \"nan\", \"s\": \"a\\tb\\u0001\"}\n]\n");
+  EXPECT_EQ(to_json(t), "[\n{\"x\":\"nan\",\"s\":\"a\\tb\\u0001\"}\n]\n");
+  // Integral values print without a fraction, others in their shortest
+  // round-trip form; -0 keeps its sign.
+  t.columns = {"a", "b", "c", "d"};
+  t.rows = {{3.0, 0.1, -0.0, 1e300}};
+  EXPECT_EQ(to_json(t), "[\n{\"a\":3,\"b\":0.1,\"c\":-0.0,\"d\":1e+300}\n]\n");
 }
 
 TEST(ExportTable, BadConfigurationIndexNamesTheField) {

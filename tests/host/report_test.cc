@@ -21,6 +21,7 @@
 #include "analysis/uncertainty.h"
 #include "bis/result.pb.h"
 #include "bis/scenario.pb.h"
+#include "io/json.h"
 #include "io/proto_io.h"
 #include "loader/instances.h"
 #include "loader/plugin_registry.h"
@@ -411,6 +412,17 @@ TEST(Replay, OneHumanWorldKeepsItsData) {
   EXPECT_NE(html.find("orange dot: the human, dashed circle: d_min around "
                       "it"),
             std::string::npos);
+}
+
+// Text in the data cannot end its script element: "</" is written "<\/",
+// and the JSON still reads back as the same text.
+TEST(Replay, DataTextCannotEndTheScript) {
+  const Synthetic s;
+  ReplayData d = s.data(s.legacy(2));
+  d.title = "a </script><b>\"q\"\n\\";
+  const std::string json = embedded(replay_html(d));
+  EXPECT_EQ(json.find("</"), std::string::npos);
+  EXPECT_EQ(Json::parse(json).at("title"), d.title);
 }
 
 TEST(Replay, EntitiesCarryTheirShapesPositionsAndCriticalIndex) {

@@ -2,7 +2,8 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
+
+#include "io/json.h"
 
 namespace bis::host {
 namespace {
@@ -32,12 +33,11 @@ std::string csv_cell(const Cell& cell) {
   return "";
 }
 
-std::string json_cell(const Cell& cell) {
-  if (const auto* s = std::get_if<std::string>(&cell)) return json_string(*s);
-  if (const auto* d = std::get_if<double>(&cell))
-    return std::isfinite(*d) ? number_text(*d) : json_string(number_text(*d));
-  if (const auto* u = std::get_if<uint64_t>(&cell)) return uint_text(*u);
-  return "null";
+Json json_cell(const Cell& cell) {
+  if (const auto* s = std::get_if<std::string>(&cell)) return *s;
+  if (const auto* d = std::get_if<double>(&cell)) return json_number(*d);
+  if (const auto* u = std::get_if<uint64_t>(&cell)) return *u;
+  return nullptr;
 }
 
 }  // namespace
@@ -48,39 +48,6 @@ std::string number_text(double value) {
   char buf[32];
   auto res = std::to_chars(buf, buf + sizeof(buf), value);
   return std::string(buf, res.ptr);
-}
-
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof(buf), "\\u%04x",
-                        static_cast<unsigned>(static_cast<unsigned char>(c)));
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
 }
 
 std::string to_csv(const Table& table) {
@@ -100,12 +67,11 @@ std::string to_json(const Table& table) {
   if (table.rows.empty()) return "[]\n";
   std::string out = "[\n";
   for (size_t r = 0; r < table.rows.size(); ++r) {
-    out += "{";
-    const auto& row = table.rows[r];
-    for (size_t c = 0; c < row.size(); ++c)
-      out += (c ? ", " : "") + json_string(table.columns[c]) + ": " +
-             json_cell(row[c]);
-    out += r + 1 < table.rows.size() ? "},\n" : "}\n";
+    const auto& cells = table.rows[r];
+    Json row = Json::object();
+    for (size_t c = 0; c < cells.size(); ++c)
+      row[table.columns[c]] = json_cell(cells[c]);
+    out += json_text(row) + (r + 1 < table.rows.size() ? ",\n" : "\n");
   }
   return out + "]\n";
 }

@@ -20,15 +20,14 @@ std::string number_text(double value);
 std::string to_csv(const Table& table);
 
 /// A JSON array with one object per row, keys the column names in column
-/// order, one object per line: "[\n{...},\n{...}\n]\n" ("[]\n" when there
-/// are no rows). Absent cells are null; finite numbers are JSON numbers
-/// (number_text); non-finite ones, which JSON cannot hold, are the strings
-/// "nan", "inf", "-inf". Strings are escaped per RFC 8259 (UTF-8 passes
-/// through unchanged).
+/// order, one compact object per line: "[\n{...},\n{...}\n]\n" ("[]\n" when
+/// there are no rows), written by io/json.h. Absent cells are null; finite
+/// numbers are JSON numbers that read back as the same double (json_number:
+/// integral values as integers, "12"; others in the shortest form, "0.1");
+/// non-finite ones, which JSON cannot hold, are the strings "nan", "inf",
+/// "-inf". Strings are escaped per RFC 8259 (UTF-8 passes through
+/// unchanged).
 std::string to_json(const Table& table);
-
-/// `text` as a JSON string literal, quotes included.
-std::string json_string(const std::string& text);
 
 }  // namespace bis::host
 

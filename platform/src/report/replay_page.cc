@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "analysis/method_points.h"
+#include "io/json.h"
 #include "loader/instances.h"
 #include "report/replay_scripts.h"
 #include "report/svg.h"
@@ -51,31 +52,15 @@ int body_of(const double* c_r, const std::vector<bis_segment>& poses,
   return best;
 }
 
-std::string json_array(const std::vector<double>& v, int decimals) {
-  std::string s = "[";
-  for (size_t i = 0; i < v.size(); ++i) {
-    if (i) s += ',';
-    s += svg::num(v[i], decimals);
-  }
-  return s + "]";
+// A number rounded as the page prints numbers (svg::num), as JSON.
+Json rounded(double v, int decimals) {
+  return json_decimal(svg::num(v, decimals));
 }
 
-// A JSON string literal; "</" is split so the text cannot end the script.
-std::string json_string(const std::string& text) {
-  std::string s = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      s += '\\';
-      s += c;
-    } else if (c == '/' && !s.empty() && s.back() == '<') {
-      s += "\\/";
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      s += ' ';
-    } else {
-      s += c;
-    }
-  }
-  return s + "\"";
+Json json_array(const std::vector<double>& v, int decimals) {
+  Json out = Json::array();
+  for (const double x : v) out.push_back(rounded(x, decimals));
+  return out;
 }
 
 // Throws unless `column` holds `width` values for each of `frames` frames.
@@ -343,62 +328,52 @@ std::string import_map() {
          javascript_data_url(orbit_controls_js()) + "\"}}</script>\n";
 }
 
-std::string int_array(const std::vector<int>& v) {
-  std::string s = "[";
-  for (size_t i = 0; i < v.size(); ++i) {
-    if (i) s += ',';
-    s += std::to_string(v[i]);
-  }
-  return s + "]";
-}
-
+// The page's data: what replay_player_js.cc and replay_viewer_js.cc read
+// (JSON.parse of the #replay-data element).
 std::string replay_json(const ReplayData& d) {
-  std::string json = "{\"title\":" + json_string(d.title) +
-                     ",\"dt\":" + svg::num(d.frame_period, 6) +
-                     ",\"frames\":" + std::to_string(d.frames) +
-                     ",\"dmin\":" + svg::num(d.d_min, 4) +
-                     ",\"radius\":" + json_array(d.body_radius, 4) +
-                     ",\"bodies\":" + json_array(d.bodies, 3) +
-                     ",\"human\":" + json_array(d.human, 3) +
-                     ",\"goal\":" + json_array(d.robot_goal, 3) +
-                     ",\"cr\":" + json_array(d.robot_point, 3) +
-                     ",\"co\":" + json_array(d.obstacle_point, 3) +
-                     ",\"ee\":" + json_array(d.end_effector, 3) +
-                     ",\"phi\":" + json_array(d.phi, 3) +
-                     ",\"d\":" + json_array(d.distance, 3) +
-                     ",\"rate\":" + json_array(d.distance_rate, 3) +
-                     ",\"intervened\":[";
-  for (size_t i = 0; i < d.intervened.size(); ++i)
-    json += std::string(i ? "," : "") + (d.intervened[i] ? "1" : "0");
-  json += "],\"cbody\":" + int_array(d.critical_body);
+  Json intervened = Json::array();
+  for (const bool i : d.intervened) intervened.push_back(i ? 1 : 0);
+  Json json = {{"title", d.title},
+               {"dt", rounded(d.frame_period, 6)},
+               {"frames", d.frames},
+               {"dmin", rounded(d.d_min, 4)},
+               {"radius", json_array(d.body_radius, 4)},
+               {"bodies", json_array(d.bodies, 3)},
+               {"human", json_array(d.human, 3)},
+               {"goal", json_array(d.robot_goal, 3)},
+               {"cr", json_array(d.robot_point, 3)},
+               {"co", json_array(d.obstacle_point, 3)},
+               {"ee", json_array(d.end_effector, 3)},
+               {"phi", json_array(d.phi, 3)},
+               {"d", json_array(d.distance, 3)},
+               {"rate", json_array(d.distance_rate, 3)},
+               {"intervened", std::move(intervened)},
+               {"cbody", d.critical_body}};
   if (!d.entities.empty()) {
-    json += ",\"entities\":[";
-    for (size_t k = 0; k < d.entities.size(); ++k) {
-      const ReplayEntity& e = d.entities[k];
+    Json entities = Json::array();
+    for (const ReplayEntity& e : d.entities) {
       const auto triple = [](const std::array<double, 3>& v) {
         return json_array({v[0], v[1], v[2]}, 4);
       };
-      json += std::string(k ? "," : "") + "{\"id\":" + json_string(e.id) +
-              ",\"kind\":" + json_string(kind_name(e.kind)) +
-              ",\"shape\":" + json_string(e.shape) +
-              ",\"human\":" + (e.human ? "true" : "false") +
-              ",\"l\":" + svg::num(e.half_length, 4) +
-              ",\"w\":" + svg::num(e.half_width, 4) +
-              ",\"rx\":" + svg::num(e.corner, 4) +
-              ",\"angle\":" + svg::num(e.angle, 6) +
-              ",\"r\":" + svg::num(e.radius, 4) +
-              ",\"axis\":" + triple(e.half_axis) +
-              ",\"half\":" + triple(e.half_extents) + ",\"hits\":[";
-      for (size_t i = 0; i < e.hit_frames.size(); ++i) {
-        if (i) json += ',';
-        json += std::to_string(e.hit_frames[i]);
-      }
-      json += "],\"xyz\":" + json_array(e.xyz, 3) + "}";
+      entities.push_back({{"id", e.id},
+                          {"kind", kind_name(e.kind)},
+                          {"shape", e.shape},
+                          {"human", e.human},
+                          {"l", rounded(e.half_length, 4)},
+                          {"w", rounded(e.half_width, 4)},
+                          {"rx", rounded(e.corner, 4)},
+                          {"angle", rounded(e.angle, 6)},
+                          {"r", rounded(e.radius, 4)},
+                          {"axis", triple(e.half_axis)},
+                          {"half", triple(e.half_extents)},
+                          {"hits", e.hit_frames},
+                          {"xyz", json_array(e.xyz, 3)}});
     }
-    json += "],\"critical\":" + int_array(d.critical_entity) +
-            ",\"nearest\":" + int_array(d.nearest_entity);
+    json["entities"] = std::move(entities);
+    json["critical"] = d.critical_entity;
+    json["nearest"] = d.nearest_entity;
   }
-  return json + "}";
+  return json_for_script(json);
 }
 
 }  // namespace
