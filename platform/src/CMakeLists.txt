@@ -11,7 +11,8 @@ if(GIT_FOUND)
     set(BIS_GIT_COMMIT "unknown")
   endif()
 endif()
-configure_file(build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.h @ONLY)
+configure_file(results/build_info.h.in
+               ${CMAKE_CURRENT_BINARY_DIR}/results/build_info.h @ONLY)
 
 add_library(bis_host STATIC
   analysis/frontier.cc
@@ -24,6 +25,7 @@ add_library(bis_host STATIC
   analysis/track_analysis.cc
   analysis/track_report.cc
   analysis/uncertainty.cc
+  analysis/uncertainty_samples.cc
   analysis/equal_safety.cc
   analysis/equal_safety_report.cc
   analysis/resampling.cc
@@ -32,6 +34,7 @@ add_library(bis_host STATIC
   export/result_table.cc
   export/table_format.cc
   geometry/closest_points.cc
+  io/json.cc
   io/proto_io.cc
   loader/content_hash.cc
   loader/instances.cc
@@ -43,6 +46,7 @@ add_library(bis_host STATIC
   results/provenance.cc
   results/result_merge.cc
   results/result_format.cc
+  run/execute.cc
   run/journal.cc
   run/run_plan.cc
   run/shard.cc
@@ -54,6 +58,7 @@ add_library(bis_host STATIC
   sim/agent.cc
   sim/control_call.cc
   sim/episode.cc
+  sim/episode_request.cc
   sim/kalman_filter.cc
   sim/world_entity.cc
   report/plot.cc
@@ -77,7 +82,8 @@ endif()
 target_include_directories(bis_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(bis_host PUBLIC bis::sdk bis_proto Boost::filesystem
-                      fcl ${CMAKE_DL_LIBS} Threads::Threads)
+                      fcl nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
+                      Threads::Threads)
 # three.js, embedded for the replay's 3-D view (report/web_assets.h).
 include(${PROJECT_SOURCE_DIR}/cmake/EmbedWeb.cmake)
 bis_add_web_assets(bis_web_assets)
