@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -129,7 +130,14 @@ class Episode {
           const std::string& human, int scenario_index, int replication,
           double collision_penalty, bool trace)
       : penalty_(collision_penalty) {
-    registry_.load_directory(plugin_dir());
+    // The libraries' configuration as the bis command's defaults give it:
+    // BIS_URDF's robot descriptions, ROS_PACKAGE_PATH's packages.
+    host::LibraryConfig config;
+    for (const auto& [key, env] :
+         {std::pair{BIS_CONFIG_URDF, "BIS_URDF"},
+          std::pair{BIS_CONFIG_PACKAGE_PATH, "ROS_PACKAGE_PATH"}})
+      if (const char* v = std::getenv(env)) config.emplace_back(key, v);
+    registry_.load_directory(plugin_dir(), config);
     bis::v1::Options options;
     options.set_estimation(choose<bis::v1::Options::Estimation>(
         estimation, "estimation",

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -32,9 +33,20 @@ inline CreateResult create_through_abi(const bis_plugin_info& info,
   CreateResult result;
   std::array<char, 512> text{};
   bis_message message{text.data(), text.size()};
+  // As the host does: a 1.2 table's context-taking create when it has one.
+  const auto& robot = reinterpret_cast<const bis_robot_plugin&>(info);
+  const bool in_context =
+      info.kind == BIS_KIND_ROBOT &&
+      info.struct_size >= offsetof(bis_robot_plugin, create_in_context) +
+                              sizeof(robot.create_in_context) &&
+      robot.create_in_context != nullptr;
   result.status =
-      info.create(values.data(), static_cast<uint32_t>(values.size()),
-                  &result.instance, &message);
+      in_context
+          ? robot.create_in_context(robot.context, values.data(),
+                                    static_cast<uint32_t>(values.size()),
+                                    &result.instance, &message)
+          : info.create(values.data(), static_cast<uint32_t>(values.size()),
+                        &result.instance, &message);
   result.message = text.data();
   return result;
 }

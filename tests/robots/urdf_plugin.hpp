@@ -7,7 +7,6 @@
 
 #include <dlfcn.h>
 
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -26,12 +25,15 @@ inline const bis_plugin_info* urdf_plugin_named(const std::string& name) {
   static const bis_library* library = [] {
     const std::string files = urdf_fixture("arm4dof_urdf.urdf") + "," +
                               urdf_fixture("mixed_joints.urdf");
-    ::setenv("BIS_URDF", files.c_str(), 1);
     void* handle = ::dlopen(BIS_URDF_PLUGIN, RTLD_NOW | RTLD_LOCAL);
     if (handle == nullptr) throw std::runtime_error(::dlerror());
-    auto entry =
-        reinterpret_cast<bis_library_entry>(::dlsym(handle, BIS_ENTRY_SYMBOL));
-    const bis_library* lib = entry == nullptr ? nullptr : entry();
+    // The files reach the library through its configuration (ABI 1.2).
+    auto entry = reinterpret_cast<bis_library_configured_entry>(
+        ::dlsym(handle, BIS_CONFIGURED_ENTRY_SYMBOL));
+    const bis_config_entry item{BIS_CONFIG_URDF, files.c_str()};
+    const bis_library_config config{sizeof(bis_library_config), BIS_ABI_MAJOR,
+                                    BIS_ABI_MINOR, 1, &item};
+    const bis_library* lib = entry == nullptr ? nullptr : entry(&config);
     if (lib == nullptr) throw std::runtime_error("the URDF library refused");
     return lib;
   }();

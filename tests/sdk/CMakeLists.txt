@@ -14,11 +14,15 @@ if(NOT BIS_SANITIZE)
   add_test(NAME sdk.no_detail_outside_sdk
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_detail.cmake)
+  add_test(NAME sdk.libraries_read_no_environment
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_environment.cmake)
   add_test(NAME sdk.guide_controller_within_20_lines
     COMMAND ${CMAKE_COMMAND}
             -DFILE=${CMAKE_BINARY_DIR}/tests/sdk_guide/my_ssa.cc -DLIMIT=20
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_line_count.cmake)
   set_tests_properties(sdk.raw_output_unreachable sdk.no_detail_outside_sdk
+                       sdk.libraries_read_no_environment
                        sdk.guide_controller_within_20_lines
                        PROPERTIES LABELS sdk)
 endif()

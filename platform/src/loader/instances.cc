@@ -112,6 +112,23 @@ void RobotModel::project_state(double* x) {
 
 void RobotModel::bodies(bis_body* bodies) {
   check(api_.bodies(handle_, bodies, message()), "bodies");
+  for (uint32_t i = 0; i < description_.body_count; ++i) {
+    const bis_body& b = bodies[i];
+    const std::string which = "robot '" + std::string(plugin().name()) +
+                              "' bodies: body " + std::to_string(i);
+    // ABI 1.2 declares mesh bodies; until the geometry measures them a
+    // model that has one is refused rather than measured as a point.
+    if (b.shape == BIS_SHAPE_MESH)
+      throw PluginCallError(which +
+                            " is a mesh (BIS_SHAPE_MESH), which this host's "
+                            "geometry does not measure yet");
+    if (b.shape != BIS_SHAPE_SPHERE && b.shape != BIS_SHAPE_CAPSULE)
+      throw PluginCallError(which + " has unknown shape " +
+                            std::to_string(b.shape));
+    if (!(b.radius >= 0.0) || !std::isfinite(b.radius))
+      throw PluginCallError(which + " has radius " + std::to_string(b.radius) +
+                            " (expected a finite number >= 0)");
+  }
 }
 
 void RobotModel::body_poses(const double* x, bis_segment* poses) {
