@@ -27,20 +27,28 @@ endif()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${BIS_WEB_DIR}/package.json ${BIS_THREE_DIR}/package.json)
 
+# The project's own scripts, web/src/NAME.js, are embedded the same way,
+# each behind NAME_js() (report/web_assets.h); a new file needs its
+# declaration there and its name here.
+set(BIS_WEB_SCRIPTS ${BIS_WEB_DIR}/src/replay_player.js
+                    ${BIS_WEB_DIR}/src/replay_viewer.js)
+
 # bis_add_web_assets(<name>): a static library of report/web_assets.cc and
 # the generated source of its byte arrays (in the build folder).
 function(bis_add_web_assets name)
   set(src ${PROJECT_SOURCE_DIR}/platform/src)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/report/web_assets_data.cc)
   set(script ${PROJECT_SOURCE_DIR}/cmake/EmbedWebAssets.cmake)
+  # A list in one -D argument: its semicolons are the list's.
+  string(REPLACE ";" "|" scripts "${BIS_WEB_SCRIPTS}")
   add_custom_command(
     OUTPUT ${out}
     COMMAND ${CMAKE_COMMAND} -DTHREE_MODULE=${BIS_THREE_MODULE}
-            -DORBIT_CONTROLS=${BIS_ORBIT_CONTROLS}
+            -DORBIT_CONTROLS=${BIS_ORBIT_CONTROLS} -DSCRIPTS=${scripts}
             -DVERSION=${BIS_THREE_VERSION} -DOUT=${out} -P ${script}
-    DEPENDS ${BIS_THREE_MODULE} ${BIS_ORBIT_CONTROLS}
+    DEPENDS ${BIS_THREE_MODULE} ${BIS_ORBIT_CONTROLS} ${BIS_WEB_SCRIPTS}
             ${BIS_THREE_DIR}/package.json ${script}
-    COMMENT "Embedding three.js ${BIS_THREE_VERSION}"
+    COMMENT "Embedding three.js ${BIS_THREE_VERSION} and web/src"
     VERBATIM)
   add_library(${name} STATIC ${src}/report/web_assets.cc ${out})
   target_include_directories(${name} PUBLIC ${src})

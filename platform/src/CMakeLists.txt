@@ -61,8 +61,6 @@ add_library(bis_host STATIC
   report/report_data.cc
   report/report_page.cc
   report/equal_safety_html.cc
-  report/replay_player_js.cc
-  report/replay_viewer_js.cc
   report/svg.cc)
 if(BIS_SANITIZE)
   # content_hash.cc is Boost's SHA-1 over whole plugin files, run at every

@@ -7,7 +7,6 @@
 
 #include "analysis/method_points.h"
 #include "loader/instances.h"
-#include "report/replay_scripts.h"
 #include "report/svg.h"
 #include "report/web_assets.h"
 
@@ -451,9 +450,9 @@ std::string replay_html(const ReplayData& d) {
       legend_3d(d) + legend(d) +
       "<script type=\"application/json\" "
       "id=\"replay-data\">" +
-      replay_json(d) + "</script>\n<script>" + replay_player_js() +
+      replay_json(d) + "</script>\n<script>" + std::string(replay_player_js()) +
       "</script>\n" + import_map() + "<script type=\"module\">" +
-      replay_viewer_js() + "</script>\n</body></html>\n";
+      std::string(replay_viewer_js()) + "</script>\n</body></html>\n";
   return out;
 }
 

@@ -1,16 +1,11 @@
-#include "report/replay_scripts.h"
-
-namespace bis::host {
-
-// The 3-D view: a module run after the player (classic scripts run first),
-// drawing the frames the player draws. three.js and OrbitControls come from
-// the page's import map (data: URLs, so nothing is fetched); dynamic imports
-// let a failure fall back to the top view instead of stopping the module.
-// It renders on demand (after each frame, a camera move, a resize) rather
-// than in an animation loop, so a headless browser's virtual time and its
-// screenshots see the frame the player shows. World z is up.
-const char* replay_viewer_js() {
-  return R"JS(
+// The replay page's 3-D view: a module run after the player (classic
+// scripts run first), drawing the frames the player draws. three.js and
+// OrbitControls come from the page's import map (data: URLs, so nothing is
+// fetched); dynamic imports let a failure fall back to the top view instead
+// of stopping the module. It renders on demand (after each frame, a camera
+// move, a resize) rather than in an animation loop, so a headless browser's
+// virtual time and its screenshots see the frame the player shows. World z
+// is up.
 const R = window.bisReplay;
 async function start3d() {
   let THREE, OrbitControls;
@@ -326,7 +321,3 @@ async function start3d() {
   });
 }
 if (R) start3d().catch((e) => R.unavailable('the 3-D view failed: ' + e.message));
-)JS";
-}
-
-}  // namespace bis::host

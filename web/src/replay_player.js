@@ -1,15 +1,16 @@
-#include "report/replay_scripts.h"
-
-namespace bis::host {
-
-// The player. Playback uses timers rather than animation frames so that a
-// headless browser's virtual time drives it like real time. It always draws
-// the top view (an SVG, hidden while the 3-D view is shown), so both views
-// show the same frame. With D.entities (several humans or obstacles) it
-// draws each entity's footprint instead of the one human of D.human. Points
-// are x, y, z (z unused here); bodies ax, ay, az, bx, by, bz.
-const char* replay_player_js() {
-  return R"JS(
+// The replay page's player (a classic script; platform/src/report/
+// replay_page.cc puts it in the page, the build embeds this file:
+// cmake/EmbedWeb.cmake). Playback uses timers rather than animation frames
+// so that a headless browser's virtual time drives it like real time. It
+// always draws the top view (an SVG, hidden while the 3-D view is shown), so
+// both views show the same frame. With D.entities (several humans or
+// obstacles) it draws each entity's footprint instead of the one human of
+// D.human. Points are x, y, z (z unused here); bodies ax, ay, az, bx, by, bz.
+//
+// It publishes window.bisReplay: the data (`data`), `on(listener)`
+// (listener.draw(frame) after each drawn frame, listener.view(name) when the
+// shown view changes) and `unavailable(why)` (the 3-D view cannot run: show
+// the top view with a note).
 (function () {
   const D = JSON.parse(document.getElementById('replay-data').textContent);
   // phi's colour scale: the episode's largest |phi|, so that a world of any
@@ -291,7 +292,3 @@ const char* replay_player_js() {
   draw(0);
   if (words().indexOf('autoplay') >= 0) play();
 })();
-)JS";
-}
-
-}  // namespace bis::host
