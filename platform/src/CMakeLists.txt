@@ -60,6 +60,10 @@ add_library(bis_host STATIC
   report/replay_page.cc
   report/report_data.cc
   report/report_page.cc
+  report/phase_figures.cc
+  report/score_tables.cc
+  report/tradeoff_figures.cc
+  report/trajectory_figures.cc
   report/equal_safety_html.cc
   report/svg.cc)
 if(BIS_SANITIZE)
