@@ -60,6 +60,7 @@ add_library(bis_host STATIC
   report/replay_page.cc
   report/report_data.cc
   report/report_page.cc
+  report/config_labels.cc
   report/phase_figures.cc
   report/score_tables.cc
   report/tradeoff_figures.cc

@@ -8,6 +8,7 @@
 #include "command.h"
 #include "io/proto_io.h"
 #include "loader/plugin_registry.h"
+#include "report/config_labels.h"
 #include "report/replay_page.h"
 #include "report/report_data.h"
 #include "results/result_format.h"
@@ -96,12 +97,15 @@ int run_replay(const std::vector<std::string>& args) {
     // The scenario gives the frame period; without a trace it is needed to
     // run the episode again.
     double dt = 0.05;
+    // The goal tolerance drawn: the scenario's (scaled by its length_scale).
+    host::EpisodeOptions lengths;
     bis::v1::Episode traced;
     const bis::v1::Episode* episode = &stored;
     try {
       const host::LoadedScenario scenario =
           host::find_scenario(where, stored.scenario(), result.options());
       dt = scenario.scenario.frame_period();
+      lengths = host::scaled_for(scenario.scenario, lengths);
       if (!stored.has_trace()) {
         traced = host::resimulate(result, c, scenario, registry);
         episode = &traced;
@@ -112,11 +116,17 @@ int run_replay(const std::vector<std::string>& args) {
       if (!stored.has_trace()) throw;
       std::fprintf(stderr,
                    "note: scenario '%s' not found in %s; assuming %g s "
-                   "frames\n",
+                   "frames and the unscaled world's lengths\n",
                    stored.scenario().c_str(), where.c_str(), dt);
     }
-    const auto data = host::replay_data(
-        spec, *episode, dt, configuration.id() + " on " + stored.scenario());
+    // The heading names the parameters that tell this configuration from
+    // the others of its method; the full id is under it.
+    const std::string label = host::short_labels(result)[c];
+    auto data = host::replay_data(
+        spec, *episode, dt,
+        configuration.robot() + "/" + label + " on " + stored.scenario(),
+        lengths);
+    data.configuration = configuration.id();
     host::write_text_file(FLAGS_out, host::replay_html(data), FLAGS_force);
     std::printf("replay: %s (%d frames)\n", FLAGS_out.c_str(), data.frames);
   } catch (const std::exception& e) {

@@ -76,6 +76,10 @@ endforeach()
 # The report and replay pages in headless Chromium (screenshots land in
 # tests/screenshots of the build folder).
 bis_add_host_test(host_report_test SOURCES report_test.cc)
+# The pages' layout at 1200 x 800 in headless Chromium: width, markers,
+# labels, the profile's lines, the replay's title, legend, grid and lengths.
+bis_add_host_test(host_report_layout_test SOURCES report_layout_test.cc
+                  LABELS browser)
 # The replay's 3-D view (three.js on WebGL, SwiftShader) in headless
 # Chromium; its screenshot is decoded with zlib (ctest -L browser).
 find_package(ZLIB REQUIRED)

@@ -401,7 +401,7 @@ TEST(Replay, OneHumanWorldKeepsItsData) {
   EXPECT_EQ(d.critical_body, (std::vector<int>{0, 0}));
   EXPECT_EQ(embedded(replay_html(d)),
             "{\"title\":\"synthetic\",\"dt\":0.05,\"frames\":2,\"dmin\":2,"
-            "\"radius\":[0],\"bodies\":[0,0,0,0,0,0,0.5,0,0,0.5,0,0],"
+            "\"goal_r\":0.3,\"radius\":[0],\"bodies\":[0,0,0,0,0,0,0.5,0,0,0.5,0,0],"
             "\"human\":[5,5,0,4,5,0],\"goal\":[4,1,0,4,1,0],"
             "\"cr\":[0,0.25,0,0.5,0.25,0],\"co\":[1,1.5,0,1,1.5,0],"
             "\"ee\":[0,0,0,0.5,0,0],\"phi\":[-1,0],\"d\":[2,1.75],"
@@ -719,21 +719,25 @@ TEST_F(ReportBrowser, EveryPlotHasAxesAndSeriesWithData) {
     for (const auto& s : series) {
       EXPECT_GT(s.count, 0) << id << " " << s.role << " " << s.name;
       EXPECT_GT(s.shapes, 0) << id << " " << s.role << " " << s.name;
-      if (s.role == "points" || s.role == "field")
+      if (s.role == "points" || s.role == "single" || s.role == "field")
         EXPECT_EQ(s.shapes, s.count) << id << " " << s.role;
     }
     // A zoomed panel shares the legend of the panel beside it.
     EXPECT_EQ(p.find("<g class=\"legend\"") != std::string::npos, !zoom) << id;
     if (id.rfind("tradeoff-", 0) == 0 && !zoom) {
-      int points = 0, frontiers = 0, hybrids = 0;
+      int points = 0, singles = 0, frontiers = 0, hybrids = 0;
       for (const auto& s : series) {
         points += s.role == "points";
+        singles += s.role == "single";
         frontiers += s.role == "frontier";
         hybrids += s.role == "hybrid";
       }
-      // Every method of the smoke experiment (none + 5) on every model.
-      EXPECT_EQ(points, 6) << id;
-      EXPECT_EQ(frontiers, 6) << id;
+      // Every method of the smoke experiment on every model: the five with
+      // two configurations as points and a frontier, none (one
+      // configuration) as a single marker without a frontier.
+      EXPECT_EQ(points, 5) << id;
+      EXPECT_EQ(singles, 1) << id;
+      EXPECT_EQ(frontiers, 5) << id;
       EXPECT_GE(hybrids, 1) << id;
     }
   }

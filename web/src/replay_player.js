@@ -20,6 +20,9 @@
   const view = document.getElementById('view');
   const nb = D.radius.length;
   const E = D.entities || null;
+  // The goal disc is the goal tolerance of the episode's world (0.3 m times
+  // the scenario's length_scale).
+  const goalRadius = D.goal_r > 0 ? D.goal_r : 0.3;
   // The extent of everything drawn, padded, fixes the view box once.
   let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
   const grow = (x, y, r) => {
@@ -33,7 +36,7 @@
     } else {
       grow(D.human[3 * f], D.human[3 * f + 1], D.dmin);
     }
-    grow(D.goal[3 * f], D.goal[3 * f + 1], 0.3);
+    grow(D.goal[3 * f], D.goal[3 * f + 1], goalRadius);
     for (let b = 0; b < nb; b++) {
       const k = 6 * (f * nb + b);
       grow(D.bodies[k], D.bodies[k + 1], D.radius[b]);
@@ -79,7 +82,7 @@
       'stroke-width': 2 * unit}) : null) : [];
   const robotTrail = el('polyline', {id: 'robot-trail', fill: 'none',
       stroke: '#555', 'stroke-opacity': 0.35, 'stroke-width': 2 * unit});
-  const goal = el('circle', {id: 'goal', r: 0.3, fill: '#27ae60',
+  const goal = el('circle', {id: 'goal', r: goalRadius, fill: '#27ae60',
       'fill-opacity': 0.25, stroke: '#27ae60', 'stroke-width': unit});
   const dash = (6 * unit) + ' ' + (4 * unit);
   const dmin = E ? el('rect', {id: 'dmin', fill: 'none', stroke: '#c0392b',

@@ -100,7 +100,45 @@ async function start3d() {
                     Math.round(centre.y / step) * step, ground);
   scene.add(grid);
   const stepText = document.getElementById('grid-step');
-  if (stepText) stepText.textContent = String(+step.toPrecision(3));
+  const metres = (v) => String(+v.toPrecision(3));
+  if (stepText) stepText.textContent = metres(step);
+  // The grid's scale: its spacing in a corner of the view, and the x of
+  // every few lines written across the middle of the scene.
+  const scale = document.createElement('div');
+  scale.id = 'grid-scale';
+  scale.textContent = 'grid: ' + metres(step) + ' m cells';
+  host.appendChild(scale);
+  const labelSprite = (text, height) => {
+    const canvas = document.createElement('canvas');
+    canvas.width = 256;
+    canvas.height = 64;
+    const ctx = canvas.getContext('2d');
+    ctx.font = 'bold 44px sans-serif';
+    ctx.fillStyle = '#34495e';
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    ctx.fillText(text, 128, 32);
+    const sprite = new THREE.Sprite(new THREE.SpriteMaterial(
+        {map: new THREE.CanvasTexture(canvas), transparent: true,
+         depthWrite: false}));
+    sprite.scale.set(4 * height, height, 1);
+    return sprite;
+  };
+  // Along the grid line through the scene's centre (which the camera
+  // looks at), over the middle of its x extent: at most 7 labels.
+  const first = Math.ceil((centre.x - 0.35 * S) / step);
+  const last = Math.floor((centre.x + 0.35 * S) / step);
+  const every = Math.max(1, Math.ceil((last - first) / 6));
+  const row = Math.round(centre.y / step) * step;
+  let labelled = 0;
+  for (let i = first; i <= last; i += every) {
+    const sprite = labelSprite(metres(i * step) + ' m', 0.05 * S);
+    sprite.position.set(i * step, row, ground + 0.012 * S);
+    scene.add(sprite);
+    labelled++;
+  }
+  document.body.dataset.gridStep = metres(step);
+  document.body.dataset.gridLabels = String(labelled);
 
   const sphereGeometry = new THREE.SphereGeometry(1, 32, 16);
   const tubeGeometry = new THREE.CylinderGeometry(1, 1, 1, 32, 1, true);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "report/config_labels.h"
 #include "report/plot.h"
 #include "report/svg.h"
 
@@ -27,6 +28,7 @@ std::string blend(double v) {
 }
 
 std::string phase_plot(const bis::v1::ResultFile& result,
+                       const std::vector<std::string>& labels,
                        const PhaseField& field) {
   Plot plot;
   plot.id = "phase-" + field.method;
@@ -55,8 +57,10 @@ std::string phase_plot(const bis::v1::ResultFile& result,
                  {"half", blend(0.5), SeriesKind::kCells},
                  {"no correction", "#fff", SeriesKind::kCells},
                  {"pull closer", blend(-1), SeriesKind::kCells}};
-  return "<figure>" + render_plot(plot) + "<figcaption>" +
-         escape(result.configurations(field.configuration).id()) +
+  // The short label under the graph, the whole id on hover.
+  return "<figure>" + render_plot(plot) + "<figcaption title=\"" +
+         escape(result.configurations(field.configuration).id()) + "\">" +
+         escape(label_of(labels, result, field.configuration)) +
          "</figcaption></figure>";
 }
 
@@ -73,7 +77,8 @@ std::string phase_html(const bis::v1::ResultFile& result,
          "distance d from a static human moving at d_dot along that line, "
          "with u0 = 0; each method at its hybrid-score "
          "configuration.</p><div class=\"figures\" id=\"phase\">";
-  for (const auto& field : data.phases) out += phase_plot(result, field);
+  for (const auto& field : data.phases)
+    out += phase_plot(result, data.labels, field);
   out += "</div>\n";
   return out;
 }

@@ -95,7 +95,8 @@ std::string swatch(const LegendItem& item, double x, double y) {
                            "\" fill-opacity=\"" + num(item.opacity) + "\"";
   switch (item.kind) {
     case SeriesKind::kPoints:
-      return svg::circle(x + 9, y, 3.5, fill);
+      return svg::circle(x + 9, y, item.outline ? 4.5 : 3.5,
+                         fill + (item.outline ? " stroke=\"#222\"" : ""));
     case SeriesKind::kMarkers:
       return svg::diamond(x + 9, y, 5, fill + " stroke=\"#000\"");
     case SeriesKind::kCells:
@@ -103,10 +104,12 @@ std::string swatch(const LegendItem& item, double x, double y) {
     case SeriesKind::kLine:
       break;
   }
-  return svg::line(x, y, x + 18, y,
-                   "stroke=\"" + svg::escape(item.color) +
-                       "\" stroke-width=\"2.5\" stroke-opacity=\"" +
-                       num(item.opacity) + "\"");
+  return svg::line(
+      x, y, x + 18, y,
+      "stroke=\"" + svg::escape(item.color) +
+          "\" stroke-width=\"2.5\" stroke-opacity=\"" + num(item.opacity) +
+          "\"" +
+          (item.dash.empty() ? "" : " stroke-dasharray=\"" + item.dash + "\""));
 }
 
 }  // namespace
@@ -211,16 +214,19 @@ std::string render_plot(const Plot& plot) {
       case SeriesKind::kLine: {
         svg::Points pts;
         for (const auto& [x, y] : s.data) pts.emplace_back(sx(x), sy(y));
-        out += svg::polyline(pts, "stroke=\"" + color + "\" stroke-width=\"" +
-                                      num(s.width) + "\" stroke-opacity=\"" +
-                                      num(s.opacity) +
-                                      "\" stroke-linejoin=\"round\"");
+        out += svg::polyline(
+            pts,
+            "stroke=\"" + color + "\" stroke-width=\"" + num(s.width) +
+                "\" stroke-opacity=\"" + num(s.opacity) +
+                "\" stroke-linejoin=\"round\"" +
+                (s.dash.empty() ? "" : " stroke-dasharray=\"" + s.dash + "\""));
         break;
       }
       case SeriesKind::kPoints:
         for (size_t i = 0; i < s.data.size(); ++i) {
           const std::string attrs =
-              "fill=\"" + color + "\" fill-opacity=\"" + num(s.opacity) + "\"";
+              "fill=\"" + color + "\" fill-opacity=\"" + num(s.opacity) + "\"" +
+              (s.outline ? " stroke=\"#222\" stroke-width=\"1\"" : "");
           if (i < s.tooltips.size()) {
             out += "<circle cx=\"" + num(sx(s.data[i].first)) + "\" cy=\"" +
                    num(sy(s.data[i].second)) + "\" r=\"" + num(s.width) +

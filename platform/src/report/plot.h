@@ -34,6 +34,11 @@ struct Series {
   std::string color = "#333";
   double opacity = 1;
   double width = 1.5;  // line width, or the dot/marker radius
+  /// kPoints only: a thin dark outline round each dot, so that a dot that
+  /// stands for a whole method (one configuration) shows on any colour.
+  bool outline = false;
+  /// kLine only: an SVG stroke-dasharray ("6 4"); empty for a solid line.
+  std::string dash;
   std::vector<std::pair<double, double>> data;
   /// kCells only: each datum is a cell centre, cell_w x cell_h its size in
   /// data units and cell_colors[i] its fill.
@@ -64,6 +69,8 @@ struct LegendItem {
   std::string color;
   SeriesKind kind = SeriesKind::kLine;
   double opacity = 1;
+  bool outline = false;  // kPoints: outlined, as Series::outline
+  std::string dash;      // kLine: as Series::dash
 };
 
 struct Plot {

@@ -7,6 +7,7 @@
 
 #include "analysis/method_points.h"
 #include "loader/instances.h"
+#include "report/report_data.h"
 #include "report/svg.h"
 #include "report/web_assets.h"
 
@@ -201,7 +202,8 @@ std::string legend_3d(const ReplayData& d) {
          "robot's goal; lines: the last 200 "
          "frames' paths of the end effector and of what moves; grid: the "
          "ground "
-         "in cells of <span id=\"grid-step\">1</span> m.</p>\n";
+         "in cells of <span id=\"grid-step\">1</span> m, its lines "
+         "labelled with their x (m) across the middle.</p>\n";
 }
 
 // What the top view shows, under the view; with entities, a table of them.
@@ -211,7 +213,7 @@ std::string legend(const ReplayData& d) {
            "view (x, y). Robot bodies coloured by phi (green: phi &lt; 0, "
            "yellow: 0, red: phi &gt; 0); orange dot: the human, dashed circle: "
            "d_min around it; dashed black line: the closest points; green "
-           "disc: the robot's goal.</p>\n";
+           "disc: the robot's goal, as wide as the goal tolerance.</p>\n";
   std::string out =
       "<p class=\"legend legend-top\">Top view (x, y). Robot bodies coloured "
       "by phi (green: phi &lt; 0, yellow: 0, red: phi &gt; 0); orange: the "
@@ -220,7 +222,15 @@ std::string legend(const ReplayData& d) {
       "outline: the controller's critical entity of the frame, dashed red "
       "outline: d_min around it; red ring: a counted collision with that "
       "entity (for a second from its frame); dashed black line: the closest "
-      "points of the nearest entity; green disc: the robot's goal.</p>\n"
+      "points of the nearest entity; green disc: the robot's goal, as wide "
+      "as the goal tolerance.</p>\n";
+  return out;
+}
+
+// With entities, the table of them (under the views: it needs the width).
+std::string entity_table(const ReplayData& d) {
+  if (d.entities.empty()) return "";
+  std::string out =
       "<table id=\"entities\" class=\"legend\"><tr><th>#</th><th>id</th>"
       "<th>kind</th><th>shape (m, rad)</th><th>collisions</th><th>hit at "
       "frames</th><th>critical frames</th></tr>";
@@ -246,28 +256,18 @@ std::string legend(const ReplayData& d) {
 
 ReplayData replay_data(const ConfigSpec& config,
                        const bis::v1::Episode& episode, double frame_period,
-                       const std::string& title) {
+                       const std::string& title,
+                       const EpisodeOptions& lengths) {
   if (!episode.has_trace() || episode.trace().frame_count() == 0)
     throw AnalysisError("episode of scenario '" + episode.scenario() +
                         "': no trace");
   const auto& trace = episode.trace();
   ReplayData data;
   data.title = title;
+  data.goal_radius = lengths.goal_distance;
   data.frame_period = frame_period;
   data.frames = static_cast<int>(trace.frame_count());
-  bool given = false;
-  for (const auto& p : config.controller_params.entries())
-    if (p.name == "d_min") {
-      data.d_min = p.value;
-      given = true;
-    }
-  if (!given) {
-    // Not given: the controller's declared default.
-    const auto& info = *config.controller->info;
-    for (uint32_t i = 0; i < info.param_count; ++i)
-      if (std::string(info.params[i].name) == "d_min")
-        data.d_min = info.params[i].default_value;
-  }
+  data.d_min = controller_d_min(config);
   RobotModel model(*config.robot, config.robot_params);
   const int nb = static_cast<int>(model.description().body_count);
   const int nx = model.state_dim();
@@ -356,6 +356,7 @@ std::string replay_json(const ReplayData& d) {
                      ",\"dt\":" + svg::num(d.frame_period, 6) +
                      ",\"frames\":" + std::to_string(d.frames) +
                      ",\"dmin\":" + svg::num(d.d_min, 4) +
+                     ",\"goal_r\":" + svg::num(d.goal_radius, 6) +
                      ",\"radius\":" + json_array(d.body_radius, 4) +
                      ",\"bodies\":" + json_array(d.bodies, 3) +
                      ",\"human\":" + json_array(d.human, 3) +
@@ -416,25 +417,40 @@ std::string replay_html(const ReplayData& d) {
       "<title>bis replay: " +
       svg::escape(d.title) +
       "</title><style>body{font-family:system-ui,Helvetica,Arial,sans-serif;"
-      "margin:16px;color:#222}#view{width:min(96vw,900px);height:min(70vh,"
-      "700px);border:1px solid #ccc;background:#fff}#view3d{width:min(96vw,"
-      "1200px);aspect-ratio:16/9;border:1px solid "
-      "#ccc;background:#f4f6f8}#view3d canvas{display:block}"
+      "margin:16px;color:#222}h1{font-size:18px;margin:0 0 4px;"
+      "overflow-wrap:anywhere}#configuration{font-size:12px;color:#555;"
+      "margin:0 0 6px;overflow-wrap:anywhere}"
+      // The views and, beside them where the width allows, the legend: at
+      // 1200 x 800 both are on the screen without scrolling.
+      "#stage{display:flex;flex-wrap:wrap;gap:12px;align-items:flex-start}"
+      "#views{flex:1 1 560px;min-width:0;max-width:1200px}"
+      "#legends{flex:0 1 300px;min-width:220px}#legends p{margin:0 0 8px}"
+      "#view{display:block;width:100%;aspect-ratio:4/3;max-height:80vh;"
+      "border:1px solid #ccc;background:#fff}#view3d{position:relative;"
+      "width:100%;aspect-ratio:16/9;border:1px solid #ccc;"
+      "background:#f4f6f8}#view3d canvas{display:block}"
+      "#grid-scale{position:absolute;left:8px;bottom:6px;font-size:12px;"
+      "color:#34495e;background:rgba(244,246,248,.8);padding:1px 4px}"
       "body[data-view=\"3d\"] #view,body[data-view=\"3d\"] .legend-top,"
       "body[data-view=\"top\"] #view3d,body[data-view=\"top\"] .legend-3d"
       "{display:none}#view-note{color:#a04000;font-size:13px}"
-      "#controls{margin:8px 0;display:flex;gap:10px;align-items:center}"
-      "#scrub{width:420px}#readout{font-family:monospace;font-size:14px}"
+      "#controls{margin:8px 0;display:flex;flex-wrap:wrap;gap:10px;"
+      "align-items:center}#scrub{width:min(420px,90vw)}"
+      "#readout{font-family:monospace;font-size:14px;overflow-wrap:anywhere}"
       ".legend{font-size:12px;color:#555}" +
       std::string(d.entities.empty()
                       ? ""
-                      : "#entities{border-collapse:collapse}#entities td,"
-                        "#entities th{border:1px solid #ddd;padding:2px 8px;"
-                        "text-align:left}") +
+                      : "#entities{border-collapse:collapse;margin-top:8px}"
+                        "#entities td,#entities th{border:1px solid #ddd;"
+                        "padding:2px 8px;text-align:left}") +
       "</style></head><body data-frame=\"0\" data-playing=\"false\" "
-      "data-view=\"3d\">\n<h1 style=\"font-size:18px\">" +
-      svg::escape(d.title) +
-      "</h1>\n<div id=\"controls\"><button id=\"play\">play</button>"
+      "data-view=\"3d\">\n<h1 id=\"title\" title=\"" +
+      svg::escape(d.configuration.empty() ? d.title : d.configuration) + "\">" +
+      svg::escape(d.title) + "</h1>\n" +
+      (d.configuration.empty() ? std::string()
+                               : "<p id=\"configuration\">configuration " +
+                                     svg::escape(d.configuration) + "</p>\n") +
+      "<div id=\"controls\"><button id=\"play\">play</button>"
       "<label>speed <select id=\"speed\"><option value=\"0.25\">0.25x"
       "</option><option value=\"0.5\">0.5x</option><option value=\"1\" "
       "selected>1x</option><option value=\"2\">2x</option><option "
@@ -444,10 +460,11 @@ std::string replay_html(const ReplayData& d) {
       std::to_string(d.frames - 1) +
       "</span><button id=\"view-toggle\">top view</button></div>\n"
       "<div id=\"view-note\" hidden></div>\n<div id=\"readout\"></div>\n"
-      "<div id=\"view3d\"></div>\n"
+      "<div id=\"stage\"><div id=\"views\"><div id=\"view3d\"></div>\n"
       "<svg id=\"view\" class=\"replay\" "
-      "preserveAspectRatio=\"xMidYMid meet\"></svg>\n" +
-      legend_3d(d) + legend(d) +
+      "preserveAspectRatio=\"xMidYMid meet\"></svg></div>\n"
+      "<div id=\"legends\">" +
+      legend_3d(d) + legend(d) + "</div></div>\n" + entity_table(d) +
       "<script type=\"application/json\" "
       "id=\"replay-data\">" +
       replay_json(d) + "</script>\n<script>" + std::string(replay_player_js()) +

@@ -16,6 +16,7 @@
 
 #include "bis/result.pb.h"
 #include "run/run_plan.h"
+#include "sim/episode.h"
 
 namespace bis::host {
 
@@ -48,9 +49,13 @@ struct ReplayEntity {
 /// Everything the player draws, per frame, in world coordinates (x, y, z;
 /// z = 0 for planar models).
 struct ReplayData {
-  std::string title;
+  std::string title;          // short: the page's heading
+  std::string configuration;  // the full configuration id; optional
   double frame_period = 0.05;
   double d_min = 0;  // the controller's d_min, 0 when it has none
+  /// The goal tolerance in the episode's world (m): the top view's goal
+  /// disc. EpisodeOptions::goal_distance as scaled_for gives it.
+  double goal_radius = 0.3;
   int frames = 0;
   std::vector<double> body_radius;  // per body
   /// Per frame, per body: ax, ay, az, bx, by, bz.
@@ -74,14 +79,19 @@ struct ReplayData {
 };
 
 /// The replay data of a traced episode: the robot plugin of `config` gives
-/// the body poses of each frame's state. Throws AnalysisError when the
-/// episode has no trace or a trace whose columns do not match its frames
-/// (or, with entities, its entity count).
+/// the body poses of each frame's state; `lengths` are the episode's
+/// options as scaled_for gives them for its scenario (the goal tolerance
+/// drawn). Throws AnalysisError when the episode has no trace or a trace
+/// whose columns do not match its frames (or, with entities, its entity
+/// count).
 ReplayData replay_data(const ConfigSpec& config,
                        const bis::v1::Episode& episode, double frame_period,
-                       const std::string& title);
+                       const std::string& title,
+                       const EpisodeOptions& lengths = EpisodeOptions{});
 
-/// The page. It writes the shown frame into #frame and into the body's
+/// The page: the title (wrapping; the full configuration id on hover and
+/// under it), the controls, the views and beside them the legend. It writes
+/// the shown frame into #frame and into the body's
 /// data-frame attribute (so a test can watch it advance), and starts
 /// playing by itself when the URL's fragment holds `autoplay` (#autoplay,
 /// #top&autoplay). The shown view is the body's data-view ("3d" or "top");

@@ -6,7 +6,9 @@
 #include "io/proto_io.h"
 #include "loader/instances.h"
 #include "loader/params.h"
+#include "report/config_labels.h"
 #include "sim/agent.h"
+#include "sim/episode.h"
 
 namespace bis::host {
 namespace {
@@ -69,6 +71,8 @@ void trace_episodes(const bis::v1::ResultFile& result,
       find_scenario(sel.scenarios, data->scenario, result.options());
   *dt = scenario.scenario.frame_period();
   data->frame_period = *dt;
+  data->collision_distance =
+      scaled_for(scenario.scenario, EpisodeOptions{}).safe_distance;
   for (const auto& label : methods) {
     const MethodAnalysis* m = find_method(*robot, label);
     if (m == nullptr)
@@ -80,6 +84,8 @@ void trace_episodes(const bis::v1::ResultFile& result,
     if (t.configuration < 0)
       throw AnalysisError("--methods: method '" + label + "' on " +
                           robot->robot + " has no OK episode");
+    t.d_min = controller_d_min(
+        config_spec(result.configurations(t.configuration), registry));
     t.episode = resimulate(result, t.configuration, scenario, registry);
     const bis::v1::Episode* stored =
         find_episode(result, t.configuration, data->scenario);
@@ -198,6 +204,16 @@ const bis::v1::Episode* find_episode(const bis::v1::ResultFile& result,
   return nullptr;
 }
 
+double controller_d_min(const ConfigSpec& config) {
+  for (const auto& p : config.controller_params.entries())
+    if (p.name == "d_min") return p.value;
+  const auto& info = *config.controller->info;
+  for (uint32_t i = 0; i < info.param_count; ++i)
+    if (std::string(info.params[i].name) == "d_min")
+      return info.params[i].default_value;
+  return 0;
+}
+
 int representative_configuration(const MethodAnalysis& method) {
   if (method.hybrid.value) return method.hybrid.configuration;
   if (!method.frontier.empty()) return method.frontier.back().configuration;
@@ -217,6 +233,7 @@ ReportData collect_report_data(const bis::v1::ResultFile& result,
                                const PluginRegistry& registry) {
   ReportData data;
   data.robots = analyze_results(result);
+  data.labels = short_labels(result);
   // Once here, so the page only draws; models matched by name, as the
   // leaderboard's tracks do.
   data.uncertainty_options = selection.uncertainty;

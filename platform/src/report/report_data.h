@@ -83,10 +83,15 @@ struct ReportSelection {
   UncertaintyOptions uncertainty;
 };
 
+/// The controller's d_min in `config`: the given value, else the declared
+/// default; 0 when the controller declares none.
+double controller_d_min(const ConfigSpec& config);
+
 /// A re-simulated episode of one method.
 struct TracedEpisode {
   std::string method;
   int configuration = -1;
+  double d_min = 0;  // controller_d_min of the configuration (0: none)
   bis::v1::Episode episode;
   /// Its metrics equal the stored episode's (false: inputs changed since).
   bool matches_result = false;
@@ -107,6 +112,9 @@ struct PhaseField {
 
 struct ReportData {
   std::vector<RobotAnalysis> robots;
+  /// short_labels of the result's configurations (report/config_labels.h):
+  /// what the figures print; the full id is in their tooltips.
+  std::vector<std::string> labels;
   /// analyze_uncertainty of each robot model, aligned with `robots` (an
   /// empty ModelUncertainty, resamples 0, for a model without samples).
   std::vector<ModelUncertainty> uncertainty;
@@ -118,6 +126,9 @@ struct ReportData {
   std::string robot;           // of the traced episodes
   std::string scenario;        // of the traced episodes
   double frame_period = 0.05;  // s, of that scenario
+  /// The metrics' collision distance in that scenario (m): 1 m times its
+  /// length_scale (sim/episode.h, scaled_for).
+  double collision_distance = 1.0;
   std::vector<TracedEpisode> episodes;
   std::vector<PhaseField> phases;
   /// Why a figure is missing or may differ, one sentence each.

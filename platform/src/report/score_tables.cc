@@ -2,6 +2,7 @@
 
 #include "analysis/paper_table.h"
 #include "analysis/score_table.h"
+#include "report/config_labels.h"
 #include "report/report_text.h"
 #include "report/svg.h"
 
@@ -44,6 +45,7 @@ std::string score_cell(const std::optional<double>& v, Rank rank,
 // `stats` (the kBis rule only: that is what the bootstrap resamples), each
 // score has its interval and P(best).
 std::string score_table_html(const bis::v1::ResultFile& result,
+                             const std::vector<std::string>& labels,
                              const std::vector<RobotAnalysis>& robots,
                              const std::vector<ModelUncertainty>* stats,
                              HybridRule rule, const std::string& id) {
@@ -61,7 +63,8 @@ std::string score_table_html(const bis::v1::ResultFile& result,
       for (const auto& m : robots[r].methods) {
         const HybridScore& s = rule == HybridRule::kBis ? m.hybrid : m.strict;
         if (m.controller_label == method && s.value)
-          tooltip = result.configurations(s.configuration).id();
+          tooltip = label_of(labels, result, s.configuration) + "\n" +
+                    result.configurations(s.configuration).id();
       }
       const MethodUncertainty* u =
           stats != nullptr && r < stats->size() && (*stats)[r].resamples > 0
@@ -87,13 +90,13 @@ std::string hybrid_scores_html(const bis::v1::ResultFile& result,
       "point estimate bold, second underlined; hover for the configuration, "
       "P(null) and the held-out score: the configuration chosen on half of "
       "the scenarios and scored on the other half).</p>";
-  out += score_table_html(result, data.robots, &data.uncertainty,
+  out += score_table_html(result, data.labels, data.robots, &data.uncertainty,
                           HybridRule::kBis, "scores-bis");
   out +=
       "<p class=\"meta\">Strict variant: no collision at all (no interval: "
       "the bootstrap is of the rule above).</p>";
-  out += score_table_html(result, data.robots, nullptr, HybridRule::kStrict,
-                          "scores-strict");
+  out += score_table_html(result, data.labels, data.robots, nullptr,
+                          HybridRule::kStrict, "scores-strict");
   return out;
 }
 

@@ -7,6 +7,7 @@
 
 #include "analysis/paper_table.h"
 #include "analysis/score_table.h"
+#include "report/config_labels.h"
 #include "report/plot.h"
 #include "report/report_page.h"
 #include "report/report_text.h"
@@ -95,7 +96,10 @@ std::vector<std::pair<double, double>> clip_left(
 
 // The trade-off plot of one robot model, as the paper draws it, with each
 // hybrid score's interval; restricted to safety >= zoom->lo when given.
+// A method of one configuration has no frontier to draw: its point is drawn
+// as a marker, opaque and outlined, and its legend shows that marker.
 Plot tradeoff_plot(const bis::v1::ResultFile& result,
+                   const std::vector<std::string>& labels,
                    const RobotAnalysis& robot, const ModelUncertainty& stats,
                    const Zoom* zoom) {
   const double lo = zoom ? zoom->lo : -std::numeric_limits<double>::infinity();
@@ -110,32 +114,41 @@ Plot tradeoff_plot(const bis::v1::ResultFile& result,
   for (const auto& m : robot.methods) {
     if (m.points.empty()) continue;
     const std::string color = method_color(m.controller_label);
+    const bool single = m.points.size() == 1;
     Series points{.name = m.controller_label,
-                  .role = "points",
+                  .role = single ? "single" : "points",
                   .kind = SeriesKind::kPoints,
                   .color = color,
-                  .opacity = 0.28,
-                  .width = 2.6};
+                  .opacity = single ? 0.95 : 0.28,
+                  .width = single ? 5 : 2.6,
+                  .outline = single};
     for (const auto& p : m.points) {
       if (p.safety < lo) continue;
       points.data.emplace_back(p.safety, p.efficiency);
-      points.tooltips.push_back(result.configurations(p.configuration).id() +
+      points.tooltips.push_back(label_of(labels, result, p.configuration) +
                                 ": safety " + num(p.safety, 3) +
                                 ", efficiency " + num(p.efficiency, 3) +
-                                ", collisions " + num(p.collisions, 3));
+                                ", collisions " + num(p.collisions, 3) + "\n" +
+                                result.configurations(p.configuration).id());
     }
     Series frontier{.name = m.controller_label,
                     .role = "frontier",
                     .kind = SeriesKind::kLine,
                     .color = color,
                     .width = 2.6};
-    for (const auto& p : m.frontier)
-      frontier.data.emplace_back(p.safety, p.efficiency);
+    if (!single)
+      for (const auto& p : m.frontier)
+        frontier.data.emplace_back(p.safety, p.efficiency);
     if (zoom) frontier.data = clip_left(frontier.data, lo);
     if (!points.data.empty()) plot.series.push_back(std::move(points));
     if (!frontier.data.empty()) plot.series.push_back(std::move(frontier));
     if (!zoom)
-      plot.legend.push_back({m.controller_label, color, SeriesKind::kLine, 1});
+      plot.legend.push_back(
+          {.label = m.controller_label,
+           .color = color,
+           .kind = single ? SeriesKind::kPoints : SeriesKind::kLine,
+           .opacity = single ? 0.95 : 1,
+           .outline = single});
   }
   // The hybrid-score markers go on top of every curve.
   for (const auto& m : robot.methods) {
@@ -146,7 +159,7 @@ Plot tradeoff_plot(const bis::v1::ResultFile& result,
         });
     std::string tip = "hybrid score of " + m.controller_label + ": " +
                       num(*m.hybrid.value, 3) + " (" +
-                      result.configurations(p.configuration).id() + ")";
+                      label_of(labels, result, p.configuration) + ")";
     std::optional<std::pair<double, double>> bar;
     if (const MethodUncertainty* u = find_method(stats, m.controller_label)) {
       if (u->score_interval) {
@@ -163,6 +176,8 @@ Plot tradeoff_plot(const bis::v1::ResultFile& result,
                            .data = {{p.safety, p.efficiency}},
                            .tooltips = {tip},
                            .y_errors = {bar}});
+    plot.series.back().tooltips.back() +=
+        "\n" + result.configurations(p.configuration).id();
   }
   if (!zoom) {
     plot.legend.push_back({"configuration", "#555", SeriesKind::kPoints, 0.4});
@@ -207,9 +222,10 @@ std::string best_chart(const std::string& robot,
 
 // One model's figure: the trade-off plot, its zoom, the P(best) chart.
 std::string model_figure(const bis::v1::ResultFile& result,
+                         const std::vector<std::string>& labels,
                          const RobotAnalysis& robot,
                          const ModelUncertainty& stats) {
-  Plot full = tradeoff_plot(result, robot, stats, nullptr);
+  Plot full = tradeoff_plot(result, labels, robot, stats, nullptr);
   // Both panels share the efficiency axis, so a diamond sits at the same
   // height in each and the zoom stretches the safety axis only.
   full.y_range = auto_range(full, false);
@@ -220,7 +236,7 @@ std::string model_figure(const bis::v1::ResultFile& result,
   if (zoom) {
     full.x_spans.push_back(
         {.lo = zoom->lo, .hi = 0, .role = "zoom", .label = "zoom \u2192"});
-    Plot zoomed = tradeoff_plot(result, robot, stats, &*zoom);
+    Plot zoomed = tradeoff_plot(result, labels, robot, stats, &*zoom);
     zoomed.x_range = std::pair{zoom->lo, 0.0};
     zoomed.y_range = full.y_range;
     panels = render_plot(full) + render_plot(zoomed);
@@ -300,7 +316,9 @@ std::string tradeoff_html(const bis::v1::ResultFile& result,
       "<p class=\"meta\">In the first panel each faint dot is one "
       "configuration (mean "
       "over its episodes), the bold line the method's upper-right frontier, "
-      "the diamond its hybrid-score configuration. The vertical bar through "
+      "the diamond its hybrid-score configuration; a method of one "
+      "configuration is an outlined dot (its legend shows the dot). Hover "
+      "a dot for its configuration. The vertical bar through "
       "a diamond is the " +
       level +
       " bootstrap interval of the hybrid score: the scenarios resampled "
@@ -324,7 +342,7 @@ std::string tradeoff_html(const bis::v1::ResultFile& result,
       "sum to 1.</p><div id=\"tradeoff\">";
   for (size_t i = 0; i < data.robots.size(); ++i)
     out += model_figure(
-        result, data.robots[i],
+        result, data.labels, data.robots[i],
         i < data.uncertainty.size() ? data.uncertainty[i] : ModelUncertainty{});
   out += "</div>\n";
   out += correlation_html(result, data);

@@ -1,6 +1,7 @@
 #include "report/trajectory_figures.h"
 
 #include <algorithm>
+#include <map>
 #include <optional>
 
 #include "report/plot.h"
@@ -25,9 +26,25 @@ std::pair<double, double> union_range(std::pair<double, double> a,
 using TraceColumn =
     const google::protobuf::RepeatedField<double>& (*)(const bis::v1::Trace&);
 
+// A horizontal line at y = v over [0, end], drawn under the profiles.
+Series level(const std::string& name, const std::string& role, double v,
+             double end, const std::string& color, const std::string& dash) {
+  Series s{.name = name,
+           .role = role,
+           .kind = SeriesKind::kLine,
+           .color = color,
+           .width = 1.4,
+           .dash = dash};
+  s.data = {{0.0, v}, {end, v}};
+  return s;
+}
+
+// With `distances`, the lines a distance is read against: each method's
+// d_min (one line per value, naming the methods that share it) and the
+// scenario's collision distance.
 std::string profile_plot(const ReportData& data, const std::string& id,
                          const std::string& title, const std::string& y_label,
-                         TraceColumn column_of) {
+                         TraceColumn column_of, bool distances = false) {
   Plot plot;
   plot.id = id;
   plot.title = title;
@@ -56,6 +73,32 @@ std::string profile_plot(const ReportData& data, const std::string& id,
     plot.legend.push_back({t.method, method_color(t.method)});
   }
   if (end > 0) plot.x_range = std::pair{0.0, end};
+  if (distances && end > 0) {
+    std::map<double, std::string> d_min;  // value -> the methods' names
+    for (const auto& t : data.episodes)
+      if (t.d_min > 0)
+        d_min[t.d_min] += (d_min[t.d_min].empty() ? "" : ", ") + t.method;
+    std::vector<Series> lines;
+    for (const auto& [v, methods] : d_min) {
+      const std::string name = "d_min " + num(v, 3) + " m (" + methods + ")";
+      lines.push_back(level(name, "dmin", v, end, "#34495e", "7 4"));
+      plot.legend.push_back({.label = name,
+                             .color = "#34495e",
+                             .kind = SeriesKind::kLine,
+                             .opacity = 1,
+                             .dash = "7 4"});
+    }
+    const std::string name =
+        "collision " + num(data.collision_distance, 3) + " m";
+    lines.push_back(level(name, "collision", data.collision_distance, end,
+                          "#c0392b", "2 3"));
+    plot.legend.push_back({.label = name,
+                           .color = "#c0392b",
+                           .kind = SeriesKind::kLine,
+                           .opacity = 1,
+                           .dash = "2 3"});
+    plot.series.insert(plot.series.begin(), lines.begin(), lines.end());
+  }
   return render_plot(plot);
 }
 
@@ -171,10 +214,14 @@ std::string trajectory_html(const ReportData& data) {
          escape(data.robot) +
          "</h2><p class=\"meta\">Each method at its "
          "hybrid-score configuration, the same scenario and human "
-         "motion.</p><div class=\"figures\" id=\"profiles\">";
+         "motion; under the distances, dashed, each method's d_min and, "
+         "dotted red, the distance below which a frame is in collision "
+         "(1 m times the scenario's length_scale).</p><div class=\"figures\" "
+         "id=\"profiles\">";
   out += profile_plot(
       data, "profile-distance", "distance to the human", "d (m)",
-      [](const bis::v1::Trace& t) -> const auto& { return t.distance(); });
+      [](const bis::v1::Trace& t) -> const auto& { return t.distance(); },
+      true);
   out += profile_plot(
       data, "profile-rate", "relative speed", "d_dot (m/s)",
       [](const bis::v1::Trace& t) -> const auto& { return t.distance_rate(); });
