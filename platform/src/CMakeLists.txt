@@ -65,9 +65,12 @@ add_library(bis_host STATIC
   report/replay_page.cc
   report/report_data.cc
   report/report_page.cc
+  report/config_labels.cc
+  report/phase_figures.cc
+  report/score_tables.cc
+  report/tradeoff_figures.cc
+  report/trajectory_figures.cc
   report/equal_safety_html.cc
-  report/replay_player_js.cc
-  report/replay_viewer_js.cc
   report/svg.cc)
 if(BIS_SANITIZE)
   # content_hash.cc is Boost's SHA-1 over whole plugin files, run at every

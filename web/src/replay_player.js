@@ -1,15 +1,16 @@
-#include "report/replay_scripts.h"
-
-namespace bis::host {
-
-// The player. Playback uses timers rather than animation frames so that a
-// headless browser's virtual time drives it like real time. It always draws
-// the top view (an SVG, hidden while the 3-D view is shown), so both views
-// show the same frame. With D.entities (several humans or obstacles) it
-// draws each entity's footprint instead of the one human of D.human. Points
-// are x, y, z (z unused here); bodies ax, ay, az, bx, by, bz.
-const char* replay_player_js() {
-  return R"JS(
+// The replay page's player (a classic script; platform/src/report/
+// replay_page.cc puts it in the page, the build embeds this file:
+// cmake/EmbedWeb.cmake). Playback uses timers rather than animation frames
+// so that a headless browser's virtual time drives it like real time. It
+// always draws the top view (an SVG, hidden while the 3-D view is shown), so
+// both views show the same frame. With D.entities (several humans or
+// obstacles) it draws each entity's footprint instead of the one human of
+// D.human. Points are x, y, z (z unused here); bodies ax, ay, az, bx, by, bz.
+//
+// It publishes window.bisReplay: the data (`data`), `on(listener)`
+// (listener.draw(frame) after each drawn frame, listener.view(name) when the
+// shown view changes) and `unavailable(why)` (the 3-D view cannot run: show
+// the top view with a note).
 (function () {
   const D = JSON.parse(document.getElementById('replay-data').textContent);
   // phi's colour scale: the episode's largest |phi|, so that a world of any
@@ -19,6 +20,9 @@ const char* replay_player_js() {
   const view = document.getElementById('view');
   const nb = D.radius.length;
   const E = D.entities || null;
+  // The goal disc is the goal tolerance of the episode's world (0.3 m times
+  // the scenario's length_scale).
+  const goalRadius = D.goal_r > 0 ? D.goal_r : 0.3;
   // The extent of everything drawn, padded, fixes the view box once.
   let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
   const grow = (x, y, r) => {
@@ -32,7 +36,7 @@ const char* replay_player_js() {
     } else {
       grow(D.human[3 * f], D.human[3 * f + 1], D.dmin);
     }
-    grow(D.goal[3 * f], D.goal[3 * f + 1], 0.3);
+    grow(D.goal[3 * f], D.goal[3 * f + 1], goalRadius);
     for (let b = 0; b < nb; b++) {
       const k = 6 * (f * nb + b);
       grow(D.bodies[k], D.bodies[k + 1], D.radius[b]);
@@ -78,7 +82,7 @@ const char* replay_player_js() {
       'stroke-width': 2 * unit}) : null) : [];
   const robotTrail = el('polyline', {id: 'robot-trail', fill: 'none',
       stroke: '#555', 'stroke-opacity': 0.35, 'stroke-width': 2 * unit});
-  const goal = el('circle', {id: 'goal', r: 0.3, fill: '#27ae60',
+  const goal = el('circle', {id: 'goal', r: goalRadius, fill: '#27ae60',
       'fill-opacity': 0.25, stroke: '#27ae60', 'stroke-width': unit});
   const dash = (6 * unit) + ' ' + (4 * unit);
   const dmin = E ? el('rect', {id: 'dmin', fill: 'none', stroke: '#c0392b',
@@ -291,7 +295,3 @@ const char* replay_player_js() {
   draw(0);
   if (words().indexOf('autoplay') >= 0) play();
 })();
-)JS";
-}
-
-}  // namespace bis::host
