@@ -64,6 +64,7 @@ add_library(bis_host STATIC
   report/plot.cc
   report/replay_page.cc
   report/report_data.cc
+  report/method_colors.cc
   report/report_page.cc
   report/config_labels.cc
   report/phase_figures.cc

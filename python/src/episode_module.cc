@@ -132,12 +132,12 @@ class Episode {
       : penalty_(collision_penalty) {
     // The libraries' configuration as the bis command's defaults give it:
     // BIS_URDF's robot descriptions, ROS_PACKAGE_PATH's packages.
-    host::LibraryConfig config;
+    host::LibraryConfig libraries;
     for (const auto& [key, env] :
          {std::pair{BIS_CONFIG_URDF, "BIS_URDF"},
           std::pair{BIS_CONFIG_PACKAGE_PATH, "ROS_PACKAGE_PATH"}})
-      if (const char* v = std::getenv(env)) config.emplace_back(key, v);
-    registry_.load_directory(plugin_dir(), config);
+      if (const char* v = std::getenv(env)) libraries.emplace_back(key, v);
+    registry_.load_directory(plugin_dir(), libraries);
     bis::v1::Options options;
     options.set_estimation(choose<bis::v1::Options::Estimation>(
         estimation, "estimation",

@@ -13,6 +13,7 @@
 #include "loader/content_hash.h"
 #include "loader/instances.h"
 #include "loader/plugin_registry.h"
+#include "run/execute.h"
 #include "run/run_plan.h"
 #include "scenario/scenario_set.h"
 #include "support/control_input_storage.hpp"

@@ -148,7 +148,8 @@ TEST(Loader, LibraryStaysLoadedWhileAnInstanceLives) {
   bis_obstacle_pair pair{};
   pair.distance = 1;
   pair.jacobian = jac;
-  bis_control_input in{sizeof(in), 2, 1, 0.05, x, u0, f, g, lo, hi, 1, &pair};
+  bis_control_input in{sizeof(in), 2,  1,  0.05, x,     u0,      f,
+                       g,          lo, hi, 1,    &pair, nullptr, 1.0};
   bis_control_output out{};
   out.struct_size = sizeof(out);
   out.u = u;

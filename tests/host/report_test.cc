@@ -400,13 +400,14 @@ TEST(Replay, OneHumanWorldKeepsItsData) {
   EXPECT_TRUE(d.entities.empty());
   EXPECT_EQ(d.human, (std::vector<double>{5, 5, 0, 4, 5, 0}));
   EXPECT_EQ(d.critical_body, (std::vector<int>{0, 0}));
-  EXPECT_EQ(embedded(replay_html(d)),
-            "{\"title\":\"synthetic\",\"dt\":0.05,\"frames\":2,\"dmin\":2,"
-            "\"goal_r\":0.3,\"radius\":[0],\"bodies\":[0,0,0,0,0,0,0.5,0,0,0.5,0,0],"
-            "\"human\":[5,5,0,4,5,0],\"goal\":[4,1,0,4,1,0],"
-            "\"cr\":[0,0.25,0,0.5,0.25,0],\"co\":[1,1.5,0,1,1.5,0],"
-            "\"ee\":[0,0,0,0.5,0,0],\"phi\":[-1,0],\"d\":[2,1.75],"
-            "\"rate\":[-0.5,-0.5],\"intervened\":[0,1],\"cbody\":[0,0]}");
+  EXPECT_EQ(
+      embedded(replay_html(d)),
+      "{\"title\":\"synthetic\",\"dt\":0.05,\"frames\":2,\"dmin\":2,"
+      "\"goal_r\":0.3,\"radius\":[0],\"bodies\":[0,0,0,0,0,0,0.5,0,0,0.5,0,0],"
+      "\"human\":[5,5,0,4,5,0],\"goal\":[4,1,0,4,1,0],"
+      "\"cr\":[0,0.25,0,0.5,0.25,0],\"co\":[1,1.5,0,1,1.5,0],"
+      "\"ee\":[0,0,0,0.5,0,0],\"phi\":[-1,0],\"d\":[2,1.75],"
+      "\"rate\":[-0.5,-0.5],\"intervened\":[0,1],\"cbody\":[0,0]}");
   const std::string html = replay_html(d);
   EXPECT_EQ(count(html, "id=\"entities\""), 0);
   EXPECT_NE(html.find("orange dot: the human, dashed circle: d_min around "

@@ -289,10 +289,16 @@ void PluginRegistry::load_library(const std::filesystem::path& file,
   // library's struct_size covers them.
   constexpr uint32_t kLibrary10 =
       offsetof(bis_library, plugins) + sizeof(bis_library::plugins);
-  if (lib->struct_size < kLibrary10 || lib->plugins == nullptr)
+  if (lib->struct_size < kLibrary10)
     throw LoadError(describe(file) + ": library table too small (" +
                     std::to_string(lib->struct_size) +
                     " bytes, expected >= " + std::to_string(kLibrary10) + ")");
+  // A library made from its configuration may hold no plugin (none
+  // configured); one that lists plugins gives their table.
+  if (lib->plugin_count > 0 && lib->plugins == nullptr)
+    throw LoadError(describe(file) + ": library lists " +
+                    std::to_string(lib->plugin_count) +
+                    " plugins but gives no table");
   const std::string hash = content_hash(file);
   const auto files = declared_files(file, *lib);
   std::vector<Plugin> loaded;

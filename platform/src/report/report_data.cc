@@ -6,8 +6,8 @@
 #include "io/proto_io.h"
 #include "loader/instances.h"
 #include "loader/params.h"
-#include "run/execute.h"
 #include "report/config_labels.h"
+#include "run/execute.h"
 #include "sim/agent.h"
 #include "sim/episode.h"
 

@@ -1,14 +1,11 @@
 #include "report/report_page.h"
 
-#include <map>
-
 #include "report/equal_safety_html.h"
 #include "report/phase_figures.h"
 #include "report/score_tables.h"
 #include "report/svg.h"
 #include "report/tradeoff_figures.h"
 #include "report/trajectory_figures.h"
-#include "sim/random_stream.h"
 
 namespace bis::host {
 namespace {
@@ -45,18 +42,6 @@ td .pbest{display:block;color:#777;font-size:11px}
 </style>)";
 
 }  // namespace
-
-std::string method_color(const std::string& label) {
-  static const std::map<std::string, std::string> fixed = {
-      {"sss", "#27ae60"}, {"sma", "#2e6fd8"}, {"ssa", "#8e44ad"},
-      {"bfm", "#c0392b"}, {"pfm", "#d4a017"}, {"unified", "#16a5a5"},
-      {"none", "#7f8c8d"}};
-  static const char* palette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728",
-                                  "#9467bd", "#8c564b", "#e377c2", "#17becf"};
-  const auto it = fixed.find(label);
-  if (it != fixed.end()) return it->second;
-  return palette[hash64(label) % (sizeof(palette) / sizeof(palette[0]))];
-}
 
 std::string report_html(const bis::v1::ResultFile& result,
                         const ReportData& data) {

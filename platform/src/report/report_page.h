@@ -10,11 +10,6 @@
 
 namespace bis::host {
 
-/// A method's colour in every figure (the paper's: SSS green, SMA blue),
-/// stable across pages; methods without one of their own get one from a
-/// palette by a hash of the label.
-std::string method_color(const std::string& label);
-
 /// The page: per robot model the trade-off plot (each method's
 /// configurations faint, its frontier bold, its hybrid-score configuration
 /// marked with the score's bootstrap interval as a vertical bar), a zoomed

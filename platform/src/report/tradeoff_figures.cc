@@ -8,8 +8,8 @@
 #include "analysis/paper_table.h"
 #include "analysis/score_table.h"
 #include "report/config_labels.h"
+#include "report/method_colors.h"
 #include "report/plot.h"
-#include "report/report_page.h"
 #include "report/report_text.h"
 #include "report/svg.h"
 

@@ -4,8 +4,8 @@
 #include <map>
 #include <optional>
 
+#include "report/method_colors.h"
 #include "report/plot.h"
-#include "report/report_page.h"
 #include "report/svg.h"
 
 namespace bis::host {

@@ -140,8 +140,8 @@ EpisodeStepper::State::State(const EpisodeRequest& r, Episode* e)
   n = static_cast<int>(entities.size());
   call.length_scale = sc.length_scale() == 0 ? 1.0 : sc.length_scale();
   for (const auto& en : entities)
-    has_deciders = has_deciders ||
-                   en->kind() == bis::v1::EntityResult::INTERACTIVE_HUMAN;
+    has_deciders =
+        has_deciders || en->kind() == bis::v1::EntityResult::INTERACTIVE_HUMAN;
   if (n == 0)
     throw std::invalid_argument(
         "scenario needs at least one HUMAN agent or one obstacle");
@@ -254,7 +254,8 @@ void EpisodeStepper::State::complete() {
     robot.body_poses(robot.state(), &robot_poses);
     const RobotTruth truth{&robot.state(), &robot.bodies(), &robot_poses,
                            call.length_scale, t};
-    for (int k = 0; k < n; ++k) entities[k]->decide(entities, true_pairs, truth);
+    for (int k = 0; k < n; ++k)
+      entities[k]->decide(entities, true_pairs, truth);
   }
 
   if (trace) {
