@@ -21,6 +21,7 @@ add_library(bis_fuzz_host STATIC
   ${src}/sim/agent.cc
   ${src}/sim/control_call.cc
   ${src}/sim/episode.cc
+  ${src}/sim/episode_request.cc
   ${src}/sim/kalman_filter.cc
   ${src}/sim/world_entity.cc)
 target_include_directories(bis_fuzz_host PUBLIC ${src})

@@ -214,11 +214,12 @@ class LibraryBuilder {
     explicit Entry(PluginSpec s) : spec(std::move(s)) {}
     PluginSpec spec;
     detail::BoundContext<Context> bound;
+    /// The plugin's table, of its kind.
     union Table {
       Table() : robot{} {}
-      bis_robot_plugin robot;
-      bis_controller_plugin controller;
-      bis_agent_plugin agent;
+      bis_robot_plugin robot;            ///< a robot model's
+      bis_controller_plugin controller;  ///< a controller's
+      bis_agent_plugin agent;            ///< an agent policy's
     } table;
     const bis_plugin_info* info() const override { return &table.robot.info; }
   };

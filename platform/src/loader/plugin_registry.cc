@@ -343,13 +343,14 @@ void PluginRegistry::load_library(const std::filesystem::path& file,
     context_create(*info, &plugin.context, &plugin.create_in_context);
     loaded.push_back(std::move(plugin));
   }
-  for (const auto& [owner, data] : files) {
+  for (const auto& file_of : files) {
+    const std::string& owner = file_of.first;
     const bool known =
         owner.empty() ||
         std::any_of(loaded.begin(), loaded.end(),
                     [&](const Plugin& p) { return p.name() == owner; });
     if (!known)
-      throw LoadError(describe(file) + ": data file " + data.path +
+      throw LoadError(describe(file) + ": data file " + file_of.second.path +
                       " names plugin '" + printable(owner) +
                       "', which the library does not hold");
   }
