@@ -1,8 +1,9 @@
 /// \file
 /// Parameter declarations and values: what a plugin declares (bis::ParamList,
 /// built with bis::params() from real_param(), integer_param(), bool_param()
-/// and choice_param(), concatenated with +) and what its constructor reads
-/// (bis::Params).
+/// and choice_param(), concatenated with +), what its constructor reads
+/// (bis::Params) and the rule for length-dimensioned defaults in scaled
+/// worlds (bis::LengthParam).
 #ifndef BIS_PARAMS_HPP_
 #define BIS_PARAMS_HPP_
 
@@ -120,7 +121,8 @@ constexpr ParamList<A + B> operator+(const ParamList<A>& a,
 /// The parameters of one instance: declared defaults overridden by the
 /// values given to create(). Looking up an undeclared name throws. The
 /// wrapper hands it to T's constructor only: keep the values, not the
-/// object.
+/// object. given() tells a value the user chose (on the command line, in an
+/// experiment's grid) from a default: create() receives only the former.
 class Params {
  public:
   /// Built from the declarations and the values given to create(). Throws
@@ -131,13 +133,18 @@ class Params {
       : decls_(decls), count_(decl_count) {
     if (count_ > kMaxParams)
       throw Error(BIS_STATUS_INTERNAL, "too many params");
-    for (uint32_t i = 0; i < count_; ++i) values_[i] = decls[i].default_value;
+    for (uint32_t i = 0; i < count_; ++i) {
+      values_[i] = decls[i].default_value;
+      given_[i] = false;
+    }
     if (value_count > 0 && values == nullptr)
       throw Error(BIS_STATUS_INVALID_ARGUMENT, "parameter values missing");
     for (uint32_t j = 0; j < value_count; ++j) {
       if (values[j].name == nullptr)
         throw Error(BIS_STATUS_INVALID_ARGUMENT, "parameter without a name");
-      values_[index(values[j].name)] = values[j].value;
+      const uint32_t i = index(values[j].name);
+      values_[i] = values[j].value;
+      given_[i] = true;
     }
   }
   /// Built from a list's declarations (a ParamList, a C array) and the
@@ -158,6 +165,9 @@ class Params {
   bool flag(std::string_view name) const { return real(name) != 0.0; }
   /// The index of a choice parameter's value.
   int choice(std::string_view name) const { return integer(name); }
+  /// Whether the value was given to create() (else it is the declared
+  /// default).
+  bool given(std::string_view name) const { return given_[index(name)]; }
   /// The number of declared parameters.
   uint32_t size() const { return count_; }
   /// Declaration i, 0 <= i < size().
@@ -175,6 +185,50 @@ class Params {
   const bis_param_decl* decls_;
   uint32_t count_;
   double values_[kMaxParams];
+  bool given_[kMaxParams];
+};
+
+/// A parameter with a length dimension L^power (d_min: 1; a rate of
+/// phi = d_min^2 - d^2 - k d_dot: 2; a time or a pure number: 0). A value
+/// given to create() is used as given; the declared default, which is
+/// written for the paper's world, follows the scenario's length_scale s as
+/// default * s^power, so a quick run on a scaled world (scenarios/arms:
+/// s = 0.1) gets defaults of that world's size. At s = 1 (or 0, unset) the
+/// value is the default itself, bit for bit.
+/// \code
+/// explicit MyMethod(const bis::Params& p) : d_min_(p, "d_min", 1) {}
+/// ... d_min_.at(in.length_scale()) ...
+/// \endcode
+class LengthParam {
+ public:
+  /// A parameter that no scale applies to (value 0).
+  LengthParam() = default;
+  /// Parameter `name` of params, of dimension L^power (-4 <= power <= 4).
+  LengthParam(const Params& params, std::string_view name, int power)
+      : LengthParam(params.real(name), power) {
+    if (params.given(name)) power_ = 0;
+  }
+  /// A constant of a method that no one can give (a fixed margin of
+  /// dimension L^power), which follows the scale as a default does.
+  LengthParam(double value, int power) : value_(value), power_(power) {
+    if (power < -4 || power > 4)
+      throw Error(BIS_STATUS_INTERNAL, "LengthParam: power beyond 4");
+  }
+  /// The value in a world of this length_scale.
+  double at(double length_scale) const {
+    if (power_ == 0 || length_scale == 1.0 || length_scale == 0.0)
+      return value_;
+    double factor = 1.0;
+    for (int i = 0; i < (power_ < 0 ? -power_ : power_); ++i)
+      factor *= length_scale;
+    return power_ > 0 ? value_ * factor : value_ / factor;
+  }
+  /// Whether the value follows the scale (a default of nonzero power).
+  bool follows_scale() const { return power_ != 0; }
+
+ private:
+  double value_ = 0.0;
+  int power_ = 0;
 };
 
 }  // namespace bis

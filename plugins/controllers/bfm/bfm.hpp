@@ -12,6 +12,9 @@
 // is reported against u0: u = 2 u0 counts as an intervention, and the
 // unified decomposition shows it as alpha = 2 mu with beta = |u0^e| != 0,
 // outside Theorem 1's beta = 0 form (which describes the projection of u0).
+// Scaled worlds (bis::LengthParam): left at their defaults, d_min (m) and k
+// (m s: k d_dot is m^2) follow the scenario's length_scale s; t (s) and
+// gamma (1/s) never do; given values are used as given.
 #ifndef BIS_CONTROLLERS_BFM_BFM_HPP_
 #define BIS_CONTROLLERS_BFM_BFM_HPP_
 
@@ -35,7 +38,7 @@ class Bfm {
       real_param("t", 0.5, 0.0, 100.0,
                  "Gain on d_dot in the zeroing barrier (s)."),
       real_param("k", 1.0, 0.0, 100.0,
-                 "Gain on d_dot in the safety index (s)."),
+                 "Gain on d_dot in the safety index (m s)."),
       real_param(
           "gamma", 1.0, 0.0, 1000.0,
           "Decay rate: E_dot <= -gamma E (the paper's lambda = -gamma)."),
@@ -47,12 +50,13 @@ class Bfm {
                  "infeasible gives u0 (overrides fallback)."),
   };
 
-  explicit Bfm(const Params& params) {
+  explicit Bfm(const Params& params)
+      : d_min_(params, "d_min", 1),
+        gain_(params.choice("energy") == 0 ? LengthParam(params, "t", 0)
+                                           : LengthParam(params, "k", 1)) {
     const bool barrier = params.choice("energy") == 0;
     s_.energy =
         barrier ? EnergyKind::kZeroingBarrier : EnergyKind::kSafetyIndex;
-    s_.d_min = params.real("d_min");
-    s_.gain = barrier ? params.real("t") : params.real("k");
     s_.slack_rule = SlackRule::kProportional;
     s_.gamma = params.real("gamma");
     s_.gate = false;
@@ -62,13 +66,22 @@ class Bfm {
       s_.reference_scale = 2.0;
       s_.fallback = Fallback::kReference;
     }
+    rescale(1.0);
   }
 
   void compute_control(const ControlInput& in, ControlOutput& out) {
+    if (in.length_scale() != scale_) rescale(in.length_scale());
     compute_projection_control(s_, in, out);
   }
 
  private:
+  void rescale(double s) {
+    scale_ = s;
+    s_.d_min = d_min_.at(s);
+    s_.gain = gain_.at(s);
+  }
+  LengthParam d_min_, gain_;
+  double scale_ = 1.0;
   ProjectionSettings s_;
 };
 

@@ -1,7 +1,8 @@
 // none: the baseline, u = u0. It still evaluates the safety index
 // phi = d_min^2 - d^2 - k d_dot of every pair and reports the critical pair's
 // phi, L_f phi and L_g phi, so that traces show how close the reference
-// control came.
+// control came. In a scaled world the defaults of d_min (m) and k (m s)
+// follow the scenario's length_scale (bis::LengthParam), as the methods' do.
 #ifndef BIS_CONTROLLERS_NONE_NONE_HPP_
 #define BIS_CONTROLLERS_NONE_NONE_HPP_
 
@@ -21,16 +22,18 @@ class None {
       real_param("d_min", 2.0, 0.0, 50.0,
                  "Safe distance of the reported safety index (m)."),
       real_param("k", 1.0, 0.0, 100.0,
-                 "Gain on d_dot of the reported safety index (s)."),
+                 "Gain on d_dot of the reported safety index (m s)."),
   };
 
   explicit None(const Params& params)
-      : d_min_(params.real("d_min")), k_(params.real("k")) {}
+      : d_min_(params, "d_min", 1), k_(params, "k", 1) {}
 
   void compute_control(const ControlInput& in, ControlOutput& out) {
     check_input(in, false);
+    const double s = in.length_scale();
+    const double d_min = d_min_.at(s), k = k_.at(s);
     for (int i = 0; i < in.pair_count(); ++i) {
-      const EnergyTerms e = safety_index(in, i, d_min_, k_);
+      const EnergyTerms e = safety_index(in, i, d_min, k);
       if (i == 0 || e.value > out.phi()) {
         out.set_critical_pair(i);
         out.set_phi(e.value);
@@ -41,7 +44,7 @@ class None {
   }
 
  private:
-  double d_min_, k_;
+  LengthParam d_min_, k_;
 };
 
 }  // namespace bis::controllers

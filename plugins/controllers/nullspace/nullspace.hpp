@@ -15,6 +15,10 @@
 // Where the model declares no metric (ball2d, ball3d, unicycle, scara: every
 // control channel moves the end effector) Q = I and the output is the base
 // method's bit for bit.
+//
+// Scaled worlds (bis::LengthParam): left at their defaults, d_min (m) and k
+// (m s) follow the scenario's length_scale s, eta (m^2/s) s^2; t (s),
+// gamma (1/s) and eps never do; given values are used as given.
 #ifndef BIS_CONTROLLERS_NULLSPACE_NULLSPACE_HPP_
 #define BIS_CONTROLLERS_NULLSPACE_NULLSPACE_HPP_
 
@@ -37,8 +41,9 @@ class Nullspace {
                    "(xi = -gamma phi, gated) or bfm (xi = -gamma E)."),
       real_param("d_min", 2.0, 0.0, 50.0, "Safe distance of the energy (m)."),
       real_param("k", 2.0, 0.0, 100.0,
-                 "Gain on d_dot in the safety index phi (s)."),
-      real_param("eta", 10.0, -100.0, 1000.0, "ssa: xi = -eta while phi >= 0."),
+                 "Gain on d_dot in the safety index phi (m s)."),
+      real_param("eta", 10.0, -100.0, 1000.0,
+                 "ssa: xi = -eta while phi >= 0 (m^2/s)."),
       real_param("gamma", 5.0, 0.0, 1000.0,
                  "sss, bfm: xi = -gamma E (the decay rate)."),
       choice_param("energy", 0, 2, "safety_index|zeroing_barrier",
@@ -53,27 +58,41 @@ class Nullspace {
       kFallbackParam,
   };
 
-  explicit Nullspace(const Params& params) {
+  explicit Nullspace(const Params& params)
+      : d_min_(params, "d_min", 1),
+        gain_(barrier(params) ? LengthParam(params, "t", 0)
+                              : LengthParam(params, "k", 1)),
+        eta_(params, "eta", 2) {
     const int base = params.choice("base");
-    const bool barrier = base == 2 && params.choice("energy") == 1;
-    s_.energy =
-        barrier ? EnergyKind::kZeroingBarrier : EnergyKind::kSafetyIndex;
-    s_.d_min = params.real("d_min");
-    s_.gain = barrier ? params.real("t") : params.real("k");
+    s_.energy = barrier(params) ? EnergyKind::kZeroingBarrier
+                                : EnergyKind::kSafetyIndex;
     s_.slack_rule = base == 0 ? SlackRule::kConstant : SlackRule::kProportional;
-    s_.eta = params.real("eta");
     s_.gamma = params.real("gamma");
     s_.gate = base != 2;
     s_.metric = Metric::kModel;
     s_.metric_eps = params.real("eps");
     read_projection_params(params, s_);
+    rescale(1.0);
   }
 
   void compute_control(const ControlInput& in, ControlOutput& out) {
+    if (in.length_scale() != scale_) rescale(in.length_scale());
     compute_projection_control(s_, in, out);
   }
 
  private:
+  // bfm's zeroing barrier h = d_min - d - t d_dot (else phi).
+  static bool barrier(const Params& params) {
+    return params.choice("base") == 2 && params.choice("energy") == 1;
+  }
+  void rescale(double s) {
+    scale_ = s;
+    s_.d_min = d_min_.at(s);
+    s_.gain = gain_.at(s);
+    s_.eta = eta_.at(s);
+  }
+  LengthParam d_min_, gain_, eta_;
+  double scale_ = 1.0;
   ProjectionSettings s_;
 };
 

@@ -13,6 +13,12 @@
 // potential of several obstacles is the sum of each one's, so its force,
 // and the correction it maps to, is the sum of the per-obstacle ones; no
 // pair's term depends on another's.
+// Scaled worlds (bis::LengthParam): left at their defaults, d_min (m) and k
+// (m s) follow the scenario's length_scale s. c1 does not: for a robot
+// whose control is a Cartesian acceleration (m/s^2) it is 1/s^3 (grad_c phi
+// is k n, m s, on c_r_dot), free of lengths; for a joint-space arm the J^T
+// mapping adds the robot's Jacobian (m/rad) squared, the robot's size and
+// not the world's.
 #ifndef BIS_CONTROLLERS_PFM_PFM_HPP_
 #define BIS_CONTROLLERS_PFM_PFM_HPP_
 
@@ -30,30 +36,33 @@ class Pfm {
       "Potential field method: repulsive Cartesian force mapped by g^T J^T.";
   static constexpr bis_param_decl kParams[] = {
       real_param("d_min", 2.0, 0.0, 50.0, "Safe distance of phi (m)."),
-      real_param("k", 1.0, 0.0, 100.0, "Gain on d_dot in phi (s)."),
+      real_param("k", 1.0, 0.0, 100.0, "Gain on d_dot in phi (m s)."),
       real_param("c1", 3.0, 0.0, 1000.0,
                  "Gain of the repulsive force -c1 grad_c phi."),
   };
 
   explicit Pfm(const Params& params)
-      : d_min_(params.real("d_min")),
-        k_(params.real("k")),
+      : d_min_(params, "d_min", 1),
+        k_(params, "k", 1),
         c1_(params.real("c1")) {}
 
   void compute_control(const ControlInput& in, ControlOutput& out) {
-    apply_corrections(in, out, d_min_, k_, [&](int i, const EnergyTerms& e) {
-      // Cartesian force, then J^T into the state space, then g^T.
-      const Eigen::Matrix<double, 6, 1> force = -c1_ * e.grad_c;
-      VecN state_force(in.state_dim());
-      state_force.noalias() = in.jacobian(i).transpose() * force;
-      VecN du(in.control_dim());
-      du.noalias() = in.g.transpose() * state_force;
-      return du;
-    });
+    const double s = in.length_scale();
+    apply_corrections(
+        in, out, d_min_.at(s), k_.at(s), [&](int i, const EnergyTerms& e) {
+          // Cartesian force, then J^T into the state space, then g^T.
+          const Eigen::Matrix<double, 6, 1> force = -c1_ * e.grad_c;
+          VecN state_force(in.state_dim());
+          state_force.noalias() = in.jacobian(i).transpose() * force;
+          VecN du(in.control_dim());
+          du.noalias() = in.g.transpose() * state_force;
+          return du;
+        });
   }
 
  private:
-  double d_min_, k_, c1_;
+  LengthParam d_min_, k_;
+  double c1_;
 };
 
 }  // namespace bis::controllers

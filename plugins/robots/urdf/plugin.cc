@@ -76,7 +76,7 @@ void add_robot(LibraryBuilder* lib, const fs::path& file) {
                       ", joint-space double integrator.");
   std::vector<bis_param_decl> decls;
   std::vector<std::unique_ptr<std::string>> strings;
-  UrdfArm::declare_params(info, &decls, &strings);
+  UrdfArm::declare_params(urdf, &decls, &strings);
   for (const bis_param_decl& d : decls) spec.add_param(d);
   const std::string name = spec.name();
   lib->add_robot<UrdfArm>(std::move(spec), urdf);

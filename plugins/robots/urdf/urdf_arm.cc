@@ -12,6 +12,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kBig = 1e6;  // the range of position parameters
+// The ranges of the reference gains.
+constexpr double kMaxSwitchDistance = 1e3;
+constexpr double kMaxGain = 1e9;
+constexpr double kMaxKv = 1e6;
 
 // Joins names with '|' for a choice declaration.
 std::string choices_of(const std::vector<std::string>& names) {
@@ -27,9 +31,53 @@ int index_of(const std::vector<std::string>& names, const std::string& name) {
 
 }  // namespace
 
+double UrdfArm::chain_reach(const std::vector<UrdfJoint>& joints,
+                            const std::vector<bool>& moves) {
+  double reach = 0.0;
+  bool started = false;
+  for (size_t k = 0; k < joints.size(); ++k) {
+    // Joint k's offset from its parent frame counts once a joint above it
+    // moves (the first moving joint's own offset only places its axis).
+    if (started) reach += joints[k].origin.translation().norm();
+    started = started || moves[k];
+  }
+  return reach > 0.0 ? reach : 1.0;
+}
+
+UrdfArm::ReferenceGains UrdfArm::reference_gains(double reach,
+                                                 double acceleration,
+                                                 double speed) {
+  const double r = reach / 2.0;  // the design lever arm
+  const double omega = acceleration / speed;
+  // Within the declared ranges (a file of extreme limits gets the nearest
+  // gains the parameters allow).
+  return {std::min(r * speed / omega, kMaxSwitchDistance),
+          std::min(omega * omega / (r * r), kMaxGain), std::min(omega, kMaxKv),
+          std::min(2.0 * omega, kMaxKv)};
+}
+
+namespace {
+
+// The default gains of `chain` with the unlocked joints `moves` (by chain
+// joint) and their limits (by unlocked joint, base to tip).
+UrdfArm::ReferenceGains chain_gains(const std::vector<UrdfJoint>& chain,
+                                    const std::vector<bool>& moves,
+                                    const std::vector<double>& acceleration,
+                                    const std::vector<double>& speed) {
+  size_t slowest = 0;
+  for (size_t i = 1; i < acceleration.size(); ++i)
+    if (acceleration[i] / speed[i] < acceleration[slowest] / speed[slowest])
+      slowest = i;
+  return UrdfArm::reference_gains(UrdfArm::chain_reach(chain, moves),
+                                  acceleration[slowest], speed[slowest]);
+}
+
+}  // namespace
+
 void UrdfArm::declare_params(
-    const UrdfFileInfo& file, std::vector<bis_param_decl>* decls,
+    const UrdfFile& urdf, std::vector<bis_param_decl>* decls,
     std::vector<std::unique_ptr<std::string>>* strings) {
+  const UrdfFileInfo& file = urdf.info();
   auto keep = [&](std::string s) {
     strings->push_back(std::make_unique<std::string>(std::move(s)));
     return strings->back()->c_str();
@@ -48,6 +96,19 @@ void UrdfArm::declare_params(
                         "' and '" + file.movable_joints[i].name +
                         "' have the same parameter name '" +
                         file.movable_joints[i].param + "'");
+  // The default reference gains: the rule's at the default chain and limits.
+  UrdfArm::ReferenceGains gains{};
+  {
+    const UrdfChain chain = urdf.chain(file.root_link, file.default_tip);
+    std::vector<bool> moves;
+    for (const UrdfJoint& j : chain.joints) moves.push_back(j.movable());
+    std::vector<double> acceleration, speed;
+    for (const UrdfJoint& j : file.movable_joints) {
+      acceleration.push_back(j.default_acceleration);
+      speed.push_back(j.velocity);
+    }
+    gains = chain_gains(chain.joints, moves, acceleration, speed);
+  }
   const int links = static_cast<int>(file.links.size());
   const char* link_choices = keep(choices_of(file.links));
   auto& d = *decls;
@@ -79,20 +140,22 @@ void UrdfArm::declare_params(
   d.push_back(real_param("min_base_offset", 0.0, 0.0, 1e2,
                          "Least distance of a body-0 material point from its "
                          "segment's first end (m)."));
-  d.push_back(real_param("reference_switch_distance", 0.2, 0.0, 1e3,
+  d.push_back(real_param("reference_switch_distance", gains.switch_distance,
+                         0.0, kMaxSwitchDistance,
                          "Goal distance beyond which u0 uses the far gains "
-                         "(m)."));
-  d.push_back(real_param("reference_far_gain", 10.0, 0.0, 1e4,
+                         "(m; default: from the reach and limits)."));
+  d.push_back(real_param("reference_far_gain", gains.gain, 0.0, kMaxGain,
                          "Gain k on J^T dp while far from the goal "
-                         "(1/(m s^2))."));
-  d.push_back(real_param("reference_far_kv", 2.0, 0.0, 1e3,
+                         "(1/(m^2 s^2); default: from the reach and limits)."));
+  d.push_back(real_param("reference_far_kv", gains.far_kv, 0.0, kMaxKv,
                          "Damping gain on the joint rates while far from the "
-                         "goal (1/s)."));
-  d.push_back(real_param("reference_near_gain", 10.0, 0.0, 1e4,
-                         "Gain k on J^T dp near the goal (1/(m s^2))."));
-  d.push_back(real_param("reference_near_kv", 4.0, 0.0, 1e3,
+                         "goal (1/s; default: from the limits)."));
+  d.push_back(real_param("reference_near_gain", gains.gain, 0.0, kMaxGain,
+                         "Gain k on J^T dp near the goal (1/(m^2 s^2); "
+                         "default: from the reach and limits)."));
+  d.push_back(real_param("reference_near_kv", gains.near_kv, 0.0, kMaxKv,
                          "Damping gain on the joint rates near the goal "
-                         "(1/s)."));
+                         "(1/s; default: from the limits)."));
   for (const UrdfJoint& j : file.movable_joints) {
     const double lo = std::isfinite(j.lower) ? j.lower : -kBig;
     const double hi = std::isfinite(j.upper) ? j.upper : kBig;
@@ -201,6 +264,25 @@ UrdfArm::UrdfArm(const UrdfFile& file, const Params& params)
     require(
         initial_state_[i] >= x_min_[i] && initial_state_[i] <= x_max_[i],
         info.file + ": initial_" + j.param + " is outside its joint limits");
+  }
+  // Reference gains left at their defaults follow the chain as chosen
+  // (base, tip, locked joints) and its limits as given.
+  {
+    std::vector<bool> moves;
+    for (const Step& s : steps_) moves.push_back(s.index >= 0);
+    std::vector<double> acceleration(n_), speed(n_);
+    for (int i = 0; i < n_; ++i) {
+      acceleration[i] = u_max_[i];
+      speed[i] = x_max_[n_ + i];
+    }
+    const ReferenceGains g =
+        chain_gains(chain.joints, moves, acceleration, speed);
+    if (!params.given("reference_switch_distance"))
+      switch_distance_ = g.switch_distance;
+    if (!params.given("reference_far_gain")) far_gain_ = g.gain;
+    if (!params.given("reference_far_kv")) far_kv_ = g.far_kv;
+    if (!params.given("reference_near_gain")) near_gain_ = g.gain;
+    if (!params.given("reference_near_kv")) near_kv_ = g.near_kv;
   }
   const double clearance = params.real("clearance");
   for (const UrdfBody& b : chain.bodies)

@@ -29,6 +29,34 @@
 // switching at reference_switch_distance. The control metric (ABI 1.1) is
 // arm4dof's too: J^T J of the end-effector position Jacobian.
 //
+// Default reference gains: from the arm's own reach and limits, not from
+// any world (ReferenceGains). With e = goal - p_ee, the end effector obeys
+// p_ddot = k J J^T e - kv p_dot (+ J_dot q_dot): along a direction in which
+// the joints' lever arm is r (J J^T's eigenvalue r^2) a spring of stiffness
+// k r^2 with damping kv. Quantities:
+//  - R, the chain's reach: the sum of the joint offsets from the first
+//    unlocked movable joint to the tip (fixed joints included), the largest
+//    lever arm any joint has (1 m when it is 0, a prismatic-only chain,
+//    whose Jacobian columns are unit axes); prismatic travel is not counted;
+//  - omega = a / v = min_i a_i / v_i over the unlocked joints, a_i and v_i
+//    joint i's acceleration and speed limits (a, v: the joint with the
+//    least ratio): 1 / omega is the time the slowest joint takes to reach
+//    its full speed, the fastest response it can follow.
+// The rule: near the goal the spring is critically damped, at frequency
+// omega, at the lever arm r = R / 2, the middle of the range 0..R of the
+// lever arms: k = omega^2 / r^2, near kv = 2 omega. The stiffest direction
+// (lever arm R) then has damping ratio 1/2 (overshoot below 17%) and a
+// direction of lever arm R / 4 still converges at rate omega / 8 (a design
+// critically damped at R would have it at omega / 32: a crawl). The switch
+// distance is where the spring's pull k r e at lever arm r reaches the
+// acceleration limit a = omega v: d = a / (k r) = r v / omega. Beyond it the
+// pull saturates, and the far damping kv = omega (far k = near k) lets the
+// joint cruise at its speed limit v there: k r d / kv = v. For arm4dof (R
+// 11 m, a pi, v pi/4: omega 4) the rule gives d 1.1 m, k 0.53, kv 8 and 4,
+// against the paper's hand-set 2 m, 0.1 to 0.2, 2 and 1. The rule uses the
+// limits as given: a given acceleration or speed limit changes the default
+// gains with it; a given gain is used as given.
+//
 // point_jacobian: the world point is projected onto its body's segment
 // (clamped); on body 0 the point stays at least min_base_offset from the
 // segment's first end, as on arm4dof's link 1 (body 0 is the first link's
@@ -63,10 +91,22 @@ class UrdfArm : public RobotModel<Eigen::Dynamic, Eigen::Dynamic> {
   /// The parameter declarations of a file's robot (written to `decls`,
   /// whose strings live in `strings`).
   static void declare_params(
-      const UrdfFileInfo& file, std::vector<bis_param_decl>* decls,
+      const UrdfFile& file, std::vector<bis_param_decl>* decls,
       std::vector<std::unique_ptr<std::string>>* strings);
 
   UrdfArm(const UrdfFile& file, const Params& params);
+
+  /// The default reference gains of a chain (see the header comment).
+  struct ReferenceGains {
+    double switch_distance, gain, far_kv, near_kv;
+  };
+  /// reach: R (m); acceleration, speed: a and v of the joint with the
+  /// least a / v (omega = a / v).
+  static ReferenceGains reference_gains(double reach, double acceleration,
+                                        double speed);
+  /// R of the chain's joints from the first one that `moves` says moves.
+  static double chain_reach(const std::vector<UrdfJoint>& joints,
+                            const std::vector<bool>& moves);
 
   int state_dim() const { return 2 * n_; }
   int control_dim() const { return n_; }
