@@ -23,3 +23,6 @@ bis_add_gtest(controllers_unified_beta_test SOURCES unified_beta_test.cc LABELS 
 # Weighted metrics and the nullspace controller.
 bis_add_gtest(controllers_weighted_test SOURCES weighted_methods_test.cc
               LABELS controllers)
+# Length-dimensioned defaults follow the scenario's length_scale.
+bis_add_gtest(controllers_length_scale_test SOURCES length_scale_test.cc
+              LABELS controllers)

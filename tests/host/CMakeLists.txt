@@ -34,6 +34,8 @@ bis_add_host_test(host_generator_test SOURCES generator_test.cc)
 bis_add_host_test(host_scale_test SOURCES scale_test.cc)
 # URDF robots from the command line (--urdf, unusable files).
 bis_add_host_test(host_urdf_cli_test SOURCES urdf_cli_test.cc)
+# Defaults that work: a user's arm in the scaled world on defaults alone.
+bis_add_host_test(host_urdf_defaults_test SOURCES urdf_defaults_test.cc)
 # Worlds with several humans and obstacles, Theorem 1 per constraint.
 bis_add_host_test(host_crowd_episode_test SOURCES crowd_episode_test.cc)
 bis_add_host_test(host_nullspace_episode_test SOURCES nullspace_episode_test.cc)
