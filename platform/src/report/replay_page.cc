@@ -252,7 +252,10 @@ ReplayData replay_data(const ConfigSpec& config,
   data.goal_radius = lengths.goal_distance;
   data.frame_period = frame_period;
   data.frames = static_cast<int>(trace.frame_count());
-  data.d_min = controller_d_min(config);
+  // The scenario's length_scale as scaled_for applied it (the collision
+  // distance is 1 m unscaled, so the ratio is the scale exactly).
+  data.d_min = controller_d_min(
+      config, lengths.safe_distance / EpisodeOptions{}.safe_distance);
   RobotModel model(*config.robot, config.robot_params);
   const int nb = static_cast<int>(model.description().body_count);
   const int nx = model.state_dim();

@@ -6,8 +6,8 @@
 #include "io/proto_io.h"
 #include "loader/instances.h"
 #include "loader/params.h"
-#include "run/execute.h"
 #include "report/config_labels.h"
+#include "run/execute.h"
 #include "sim/agent.h"
 #include "sim/episode.h"
 
@@ -86,7 +86,8 @@ void trace_episodes(const bis::v1::ResultFile& result,
       throw AnalysisError("--methods: method '" + label + "' on " +
                           robot->robot + " has no OK episode");
     t.d_min = controller_d_min(
-        config_spec(result.configurations(t.configuration), registry));
+        config_spec(result.configurations(t.configuration), registry),
+        scenario.scenario.length_scale());
     t.episode = resimulate(result, t.configuration, scenario, registry);
     const bis::v1::Episode* stored =
         find_episode(result, t.configuration, data->scenario);
@@ -205,13 +206,15 @@ const bis::v1::Episode* find_episode(const bis::v1::ResultFile& result,
   return nullptr;
 }
 
-double controller_d_min(const ConfigSpec& config) {
+double controller_d_min(const ConfigSpec& config, double length_scale) {
   for (const auto& p : config.controller_params.entries())
     if (p.name == "d_min") return p.value;
   const auto& info = *config.controller->info;
+  const double s = length_scale == 0 ? 1.0 : length_scale;
   for (uint32_t i = 0; i < info.param_count; ++i)
     if (std::string(info.params[i].name) == "d_min")
-      return info.params[i].default_value;
+      return s == 1.0 ? info.params[i].default_value
+                      : info.params[i].default_value * s;
   return 0;
 }
 

@@ -83,9 +83,11 @@ struct ReportSelection {
   UncertaintyOptions uncertainty;
 };
 
-/// The controller's d_min in `config`: the given value, else the declared
-/// default; 0 when the controller declares none.
-double controller_d_min(const ConfigSpec& config);
+/// The controller's d_min in `config` in a world of `length_scale`: the
+/// given value, else the declared default times length_scale (a default
+/// length follows the scale, bis::LengthParam; 0 or 1: the default itself);
+/// 0 when the controller declares none.
+double controller_d_min(const ConfigSpec& config, double length_scale = 1.0);
 
 /// A re-simulated episode of one method.
 struct TracedEpisode {
