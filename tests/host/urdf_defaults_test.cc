@@ -30,8 +30,16 @@ struct Means {
 
 // The means per episode of `controller` (with `params`) on the arm.
 Means run_arm(const std::string& controller, const std::string& params = "") {
+  // A folder per test and run: ctest runs the tests of this file in
+  // parallel, and scratch_dir empties the folder it gives.
+  static int runs = 0;
   const std::string out =
-      scratch_dir("urdf_defaults") + "/" + controller + ".binpb";
+      scratch_dir(
+          "urdf_defaults_" +
+          std::string(
+              ::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+          "_" + std::to_string(runs++)) +
+      "/" + controller + ".binpb";
   const CommandResult r = run_bis(
       "run --urdf=" + kArm + " --robot=desk_arm --scenario=" + BIS_SOURCE_DIR +
       "/scenarios/arms --robot_param=base_x=-0.4 "

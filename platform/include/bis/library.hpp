@@ -271,9 +271,12 @@ struct ConfiguredLibraries {
   std::string error;
 };
 
+// Destroyed when the library is unloaded (or at exit), which frees every
+// table with it: the host unloads a library only once no plugin of it is
+// held.
 inline ConfiguredLibraries& configured_libraries() {
-  static ConfiguredLibraries* state = new ConfiguredLibraries;  // never freed:
-  return *state;  // tables stay valid until the library is unmapped
+  static ConfiguredLibraries state;
+  return state;
 }
 
 template <class Make>
