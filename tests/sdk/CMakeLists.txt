@@ -12,11 +12,12 @@ if(NOT BIS_SANITIZE)
             -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/raw_output_probe.cc
             -DPROBES=5 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_compile_fail.cmake)
   add_test(NAME sdk.no_detail_outside_sdk
-    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_detail.cmake)
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCHECK=detail
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_plugin_sources.cmake)
   add_test(NAME sdk.libraries_read_no_environment
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_environment.cmake)
+            -DCHECK=environment
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_plugin_sources.cmake)
   add_test(NAME sdk.guide_controller_within_20_lines
     COMMAND ${CMAKE_COMMAND}
             -DFILE=${CMAKE_BINARY_DIR}/tests/sdk_guide/my_ssa.cc -DLIMIT=20
