@@ -146,3 +146,52 @@ def test_a_missing_module_is_named(bis_command, tmp_path):
                                f"--out={tmp_path}/x.binpb")
     assert code == 2
     assert "ModuleNotFoundError: No module named 'no_such_module'" in err
+
+
+PASS_THROUGH = """\
+import numpy as np
+
+from helper_gain import GAIN
+
+
+class Scaled:
+    name = "scaled"
+    params = {{"unused": (0.0, 0.0, 1.0, "No effect.")}}
+
+    def __init__(self, params):
+        pass
+
+    def compute_control(self, input):
+        return {factor} * GAIN * np.asarray(input.u0)
+"""
+
+
+def test_the_class_and_its_imports_are_in_the_results_identity(
+        source_dir, tmp_path, bis_command):
+    """The bridge declares every source file the class loaded from outside
+    the Python installation (ABI 1.2's data files): the result's provenance
+    names them with their hashes, so an edited class or helper is a
+    different input (and a cached result is not reused for it)."""
+    (tmp_path / "helper_gain.py").write_text("GAIN = 1.0\n")
+    controller = tmp_path / "scaled.py"
+
+    def run(factor, out):
+        controller.write_text(PASS_THROUGH.format(factor=factor))
+        code, _, err = bis_command(
+            "run", f"--python={controller}:Scaled", "--controller=scaled",
+            "--robot=ball3d",
+            f"--scenario={source_dir}/scenarios/smoke/scenario_000.txtpb",
+            f"--out={out}", "--force")
+        assert code == 0, err
+        plugins = bis.load(str(out)).provenance["plugins"]
+        (p,) = [p for p in plugins if p["name"] == "scaled"]
+        return {f["path"]: f["content_hash"] for f in p["data_files"]}
+
+    first = run(1.0, tmp_path / "a.binpb")
+    assert str(controller) in first and str(tmp_path / "helper_gain.py") in first
+    assert all(h.startswith("sha1:") and len(h) == 45 for h in first.values())
+    assert not any("/usr/lib/python3" in f for f in first), first
+    second = run(0.5, tmp_path / "b.binpb")
+    assert second[str(controller)] != first[str(controller)]
+    assert (second[str(tmp_path / "helper_gain.py")] ==
+            first[str(tmp_path / "helper_gain.py")])
