@@ -7,6 +7,7 @@ set(src ${PROJECT_SOURCE_DIR}/platform/src)
 add_library(bis_fuzz_host STATIC
   ${src}/experiment/experiment_plan.cc
   ${src}/geometry/closest_points.cc
+  ${src}/io/input_manifest.cc
   ${src}/io/proto_io.cc
   ${src}/loader/content_hash.cc
   ${src}/loader/instances.cc

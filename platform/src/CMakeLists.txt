@@ -34,6 +34,7 @@ add_library(bis_host STATIC
   export/result_table.cc
   export/table_format.cc
   geometry/closest_points.cc
+  io/input_manifest.cc
   io/json.cc
   io/proto_io.cc
   loader/content_hash.cc

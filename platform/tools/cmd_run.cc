@@ -10,6 +10,7 @@
 #include "io/proto_io.h"
 #include "loader/params.h"
 #include "loader/plugin_registry.h"
+#include "results/fingerprint.h"
 #include "results/provenance.h"
 #include "run/execute.h"
 #include "run_options.h"
@@ -98,6 +99,11 @@ int run_run(const std::vector<std::string>& raw_args) {
     host::fill_provenance(result.mutable_provenance(),
                           host::plugins_used(registry, result, plan.human),
                           jobs, command_line(), wall);
+    // What replay needs to find the scenario files again by their content.
+    const host::InputManifest inputs = host::input_manifest({}, plan);
+    result.mutable_provenance()->set_input_fingerprint(
+        host::fingerprint_of(inputs));
+    host::store_manifest(inputs, result.mutable_provenance());
     host::write_proto(FLAGS_out, result, FLAGS_force);
     print_summary(result, stdout);
     std::printf("%zu episodes in %.2f s; result written to %s\n",

@@ -52,9 +52,11 @@ struct Loaded {
   Loaded(const std::string& experiment, const std::string& plugins)
       : registry(host::load_plugins(plugins)),
         plan(host::load_experiment(experiment, registry)),
-        fingerprint(host::input_fingerprint(experiment, plan)) {}
+        manifest(host::input_manifest(experiment, plan)),
+        fingerprint(host::fingerprint_of(manifest)) {}
   host::PluginRegistry registry;
   host::RunPlan plan;
+  host::InputManifest manifest;
   std::string fingerprint;
 };
 
@@ -96,8 +98,9 @@ bis::v1::ResultFile run_loaded(Loaded& in, const std::string& plugins, int jobs,
   const size_t total = total_episodes(in.plan);
   // A shard's journal holds only its own part: its fingerprint says which.
   const std::string journal_fingerprint =
-      part.shard ? in.fingerprint + " shard " + host::shard_name(*part.shard)
-                 : in.fingerprint;
+      (part.shard ? in.fingerprint + " shard " + host::shard_name(*part.shard)
+                  : in.fingerprint) +
+      "\n" + host::manifest_text(in.manifest);
   std::optional<host::Journal> journal;
   if (root)
     open_journal(journaling, journal_fingerprint, total, &exec, &journal);
@@ -127,6 +130,7 @@ bis::v1::ResultFile run_loaded(Loaded& in, const std::string& plugins, int jobs,
                         host::plugins_used(in.registry, result, in.plan.human),
                         all_jobs, command_line(), wall);
   result.mutable_provenance()->set_input_fingerprint(in.fingerprint);
+  host::store_manifest(in.manifest, result.mutable_provenance());
   return result;
 }
 
@@ -174,9 +178,20 @@ void finish_sweep(const bis::v1::ResultFile& result,
   std::filesystem::remove(journaling.path, ec);
   if (!FLAGS_quiet && !result.has_shard()) print_summary(result, stdout);
   const std::string not_ok = not_ok_summary(result);
-  if (!not_ok.empty())
+  if (!not_ok.empty()) {
     std::fprintf(stderr, "bis sweep: %s episodes (reasons in the result)\n",
                  not_ok.c_str());
+    // The first reason, so a sweep that could not run (a worker refusing
+    // swapped code, a plugin failing everywhere) says why at once.
+    for (const auto& e : result.episodes()) {
+      if (e.status() == bis::v1::Episode::OK) continue;
+      const auto& c =
+          result.configurations(static_cast<int>(e.configuration()));
+      std::fprintf(stderr, "bis sweep: the first, %s on %s: %s\n",
+                   c.id().c_str(), e.scenario().c_str(), e.reason().c_str());
+      break;
+    }
+  }
   std::printf(
       "%d episodes of %d configurations in %.2f s (%d jobs); "
       "%s written to %s\n",
@@ -208,15 +223,19 @@ int run_sweep_mpi(int jobs_flag) {
       std::fprintf(stderr, "%s%s\n", who.c_str(), error.c_str());
     return kExitUsage;
   }
-  const std::string root_fingerprint = mpi.broadcast(in->fingerprint);
-  if (!mpi.all(root_fingerprint == in->fingerprint)) {
-    if (root_fingerprint != in->fingerprint)
+  const std::string root_manifest =
+      mpi.broadcast(host::manifest_text(in->manifest));
+  const bool same = root_manifest == host::manifest_text(in->manifest);
+  if (!mpi.all(same)) {
+    if (!same) {
+      host::InputManifest theirs;
+      host::parse_manifest(root_manifest, &theirs);
       std::fprintf(stderr,
-                   "%sinputs differ from rank 0's (input fingerprint %s, rank "
-                   "0 has %s): every rank needs the same bis build, plugins, "
-                   "experiment and scenarios\n",
-                   who.c_str(), in->fingerprint.c_str(),
-                   root_fingerprint.c_str());
+                   "%sinputs differ from rank 0's (%s): every rank needs the "
+                   "same bis build, plugins, experiment and scenarios\n",
+                   who.c_str(),
+                   host::manifest_change(theirs, in->manifest).c_str());
+    }
     return kExitUsage;
   }
   // One thread per core of this machine, shared by its ranks.
@@ -260,6 +279,15 @@ bis::v1::ResultFile sweep_experiment(const std::string& experiment,
                    in.fingerprint.c_str());
       return old;
     }
+    // A stored result of other inputs is run again; say which input changed.
+    const std::string change =
+        old.provenance().inputs_size() > 0
+            ? host::manifest_change(host::stored_manifest(old.provenance()),
+                                    in.manifest)
+            : std::string();
+    if (!change.empty())
+      std::fprintf(stderr, "rerunning %s: %s\n", reusable.c_str(),
+                   change.c_str());
   }
   return run_loaded(in, plugins, jobs, JournalRequest{}, Part{});
 }

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "bis/result.pb.h"
+#include "io/input_manifest.h"
 #include "io/little_endian.h"
 #include "io/proto_io.h"
 #include "support/command.hpp"
@@ -96,10 +97,34 @@ TEST(Journal, ResumeKeepsIntactRecordsAndDropsATornTail) {
   } catch (const FileError& e) {
     EXPECT_EQ(std::string(e.what()),
               path +
-                  ": journal of other inputs (fingerprint sha1:abc, these "
-                  "inputs have sha1:other); pass --force without --resume to "
+                  ": journal of other inputs (fingerprint sha1:abc, now "
+                  "sha1:other); pass --force without --resume to start over");
+  }
+}
+
+// A journal keeps its sweep's input manifest, so a refused resume names the
+// input that changed, not only two hashes.
+TEST(Journal, ARefusedResumeNamesTheInputThatChanged) {
+  const std::string path = scratch_dir("journal_manifest") + "/j.journal";
+  const InputManifest before = {{"host", "sha1:01"},
+                                {"controller 'pyc' data /w/c.py", "sha1:aa"},
+                                {"scenario 's1'", "sha1:05"}};
+  InputManifest after = before;
+  after[1].value = "sha1:bb";
+  { Journal j = Journal::create(path, "sha1:f1\n" + manifest_text(before)); }
+  std::unordered_map<size_t, bis::v1::Episode> got;
+  try {
+    Journal::resume(path, "sha1:f2\n" + manifest_text(after), 10, &got);
+    FAIL() << "a journal of other inputs was accepted";
+  } catch (const FileError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path +
+                  ": journal of other inputs (controller 'pyc' data /w/c.py: "
+                  "sha1:aa, now sha1:bb); pass --force without --resume to "
                   "start over");
   }
+  // The same manifest resumes.
+  Journal::resume(path, "sha1:f1\n" + manifest_text(before), 10, &got);
 }
 
 // An experiment over the smoke scenarios with a controller that takes
@@ -143,7 +168,12 @@ TEST(Journal, KillNineThenResumeGivesTheUninterruptedResult) {
     const auto size = std::filesystem::file_size(journal, ec);
     return ec ? 0 : size;
   };
-  while (std::chrono::steady_clock::now() < give_up && journal_size() < 1500)
+  // The header (the inputs, item by item) comes first.
+  while (std::chrono::steady_clock::now() < give_up && journal_size() == 0)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  const auto header = journal_size();
+  while (std::chrono::steady_clock::now() < give_up &&
+         journal_size() < header + 1500)
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   run_command("kill -9 " + pid);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
@@ -201,7 +231,7 @@ TEST(Journal, ResumeRefusesAJournalOfOtherInputs) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.output.find("bis sweep: " + out +
                           ".journal: journal of other inputs (fingerprint "
-                          "sha1:0000, these inputs have sha1:"),
+                          "sha1:0000, now sha1:"),
             0u)
       << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1);

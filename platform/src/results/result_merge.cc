@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <unordered_set>
 
+#include "io/input_manifest.h"
 #include "io/proto_io.h"
 #include "run/run_plan.h"
 
@@ -39,6 +40,26 @@ void append_configurations(bis::v1::ResultFile* base,
                     base->experiment() +
                     " (the same scenarios, replications and options), so "
                     "its episodes are comparable");
+  // What both were run on (the host, the scenario files, the plugins both
+  // use) must be the same files, not only the same names.
+  if (base->provenance().inputs_size() > 0 &&
+      extra.provenance().inputs_size() > 0) {
+    auto world = [](const bis::v1::Provenance& p) {
+      InputManifest m = stored_manifest(p);
+      m.erase(std::remove_if(
+                  m.begin(), m.end(),
+                  [](const InputItem& i) { return i.what == "experiment"; }),
+              m.end());
+      return m;
+    };
+    const std::string change = manifest_change(world(base->provenance()),
+                                               world(extra.provenance()), true);
+    if (!change.empty())
+      throw FileError(extra_name + ": provenance.inputs: " + change +
+                      " (against " + base->experiment() +
+                      "'s result): run on other files, so its episodes are "
+                      "not comparable");
+  }
   std::unordered_set<std::string> ids;
   for (const auto& c : base->configurations()) ids.insert(c.id());
   for (int i = 0; i < extra.configurations_size(); ++i)

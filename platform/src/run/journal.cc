@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/input_manifest.h"
 #include "io/little_endian.h"
 #include "io/proto_io.h"
 
@@ -43,6 +44,24 @@ void sync_dir(const std::filesystem::path& path) {
     ::fsync(fd);
     ::close(fd);
   }
+}
+
+// What differs between the identity a journal was written for and this
+// sweep's: "fingerprint[ shard i/N]\n" and the manifest's lines (journals of
+// older versions hold the first line only).
+std::string identity_change(const std::string& stored, const std::string& now) {
+  const auto first_line = [](const std::string& s) {
+    return s.substr(0, s.find('\n'));
+  };
+  InputManifest before, after;
+  const size_t a = stored.find('\n'), b = now.find('\n');
+  if (a != std::string::npos && b != std::string::npos &&
+      parse_manifest(stored.substr(a + 1), &before) &&
+      parse_manifest(now.substr(b + 1), &after)) {
+    const std::string change = manifest_change(before, after);
+    if (!change.empty()) return change;
+  }
+  return "fingerprint " + first_line(stored) + ", now " + first_line(now);
 }
 
 }  // namespace
@@ -112,8 +131,8 @@ Journal Journal::resume(
     throw FileError(path.string() + ": truncated journal header (remove it)");
   const std::string stored = data.substr(kMagicSize + 4, fp_size);
   if (stored != fingerprint)
-    throw FileError(path.string() + ": journal of other inputs (fingerprint " +
-                    stored + ", these inputs have " + fingerprint +
+    throw FileError(path.string() + ": journal of other inputs (" +
+                    identity_change(stored, fingerprint) +
                     "); pass --force without --resume to start over");
   size_t pos = kMagicSize + 4 + fp_size;
   while (data.size() - pos >= 8) {

@@ -23,7 +23,10 @@ class Journal {
   /// The journal next to an output: "<out>.journal".
   static std::filesystem::path path_for(const std::filesystem::path& out);
 
-  /// Starts a new journal at `path` (replacing any) for `fingerprint`.
+  /// Starts a new journal at `path` (replacing any) for `fingerprint`: the
+/// sweep's identity, the input fingerprint on its first line and, after it,
+/// its input manifest's text (io/input_manifest.h), so that a refused
+/// resume names what changed.
   static Journal create(const std::filesystem::path& path,
                         const std::string& fingerprint);
 

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <stdexcept>
 
+#include "io/input_manifest.h"
 #include "io/proto_io.h"
 #include "run/execute.h"
 
@@ -118,12 +119,20 @@ bis::v1::ResultFile merge_shards(const std::vector<NamedShard>& shards) {
       fail(name, "shard.count: expected " + std::to_string(count) + " (as in " +
                      first_name + "), got " + std::to_string(s.count()));
     if (r.provenance().input_fingerprint() !=
-        first.provenance().input_fingerprint())
-      fail(name, "provenance.input_fingerprint: expected " +
-                     first.provenance().input_fingerprint() + " (as in " +
-                     first_name + "), got " +
-                     r.provenance().input_fingerprint() +
-                     "; shards of different inputs or builds cannot be merged");
+        first.provenance().input_fingerprint()) {
+      // Both name their inputs (files since the manifest): say which differs.
+      const std::string change = manifest_change(
+          stored_manifest(first.provenance()), stored_manifest(r.provenance()));
+      fail(name,
+           "provenance.input_fingerprint: expected " +
+               first.provenance().input_fingerprint() + " (as in " +
+               first_name + "), got " + r.provenance().input_fingerprint() +
+               (first.provenance().inputs_size() > 0 &&
+                        r.provenance().inputs_size() > 0 && !change.empty()
+                    ? " (" + change + ")"
+                    : "") +
+               "; shards of different inputs or builds cannot be merged");
+    }
     if (inputs_of(r) != inputs)
       fail(name, first_difference(first, r) + ": differs from " + first_name +
                      "; shards of different sweeps cannot be merged");
