@@ -1,6 +1,9 @@
 #include "loader/content_hash.h"
 
+#include <unistd.h>
+
 #include <boost/uuid/detail/sha1.hpp>
+#include <cerrno>
 #include <cstdio>
 #include <fstream>
 #include <vector>
@@ -31,6 +34,21 @@ std::string content_hash(const std::filesystem::path& file) {
     in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
     if (in.gcount() > 0)
       sha.process_bytes(buffer.data(), static_cast<size_t>(in.gcount()));
+  }
+  return hex_digest(sha);
+}
+
+std::string content_hash_of_descriptor(int fd) {
+  boost::uuids::detail::sha1 sha;
+  std::vector<char> buffer(1 << 16);
+  off_t offset = 0;
+  for (;;) {
+    const ssize_t n = ::pread(fd, buffer.data(), buffer.size(), offset);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return "";
+    if (n == 0) break;
+    sha.process_bytes(buffer.data(), static_cast<size_t>(n));
+    offset += n;
   }
   return hex_digest(sha);
 }

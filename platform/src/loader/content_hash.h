@@ -12,6 +12,11 @@ namespace bis::host {
 /// build, it does not authenticate it.
 std::string content_hash(const std::filesystem::path& file);
 
+/// "sha1:<40 hex digits>" of the bytes of the open file `fd` (read with
+/// pread from offset 0; the descriptor's offset is left alone). Empty when
+/// the file cannot be read.
+std::string content_hash_of_descriptor(int fd);
+
 /// "sha1:<40 hex digits>" of a string's bytes.
 std::string content_hash_of_text(const std::string& text);
 

@@ -1,5 +1,6 @@
 #include "loader/plugin_registry.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -21,6 +22,16 @@ namespace {
 
 std::string describe(const std::filesystem::path& file) {
   return file.string();
+}
+
+// The same file with the same bytes, as far as its metadata tells: any
+// write changes the modification time, a replacement the inode.
+bool unchanged(const struct stat& a, const struct stat& b) {
+  return a.st_dev == b.st_dev && a.st_ino == b.st_ino &&
+         a.st_size == b.st_size && a.st_mtim.tv_sec == b.st_mtim.tv_sec &&
+         a.st_mtim.tv_nsec == b.st_mtim.tv_nsec &&
+         a.st_ctim.tv_sec == b.st_ctim.tv_sec &&
+         a.st_ctim.tv_nsec == b.st_ctim.tv_nsec;
 }
 
 // Smallest table of each kind this host understands (ABI 1.0): a table
@@ -239,15 +250,43 @@ void PluginRegistry::load_library(const std::filesystem::path& file,
   const auto real = std::filesystem::weakly_canonical(file, ec);
   check_trusted(real.parent_path(), true);
   check_trusted(real, false);
+  // What is recorded is what runs: the library is hashed from a descriptor
+  // held open across the load, and the load is accepted only when that file
+  // is unchanged (size, times) and still the one at the path the loader
+  // opened (device, inode), so a file swapped or rewritten between the hash
+  // and the load is refused. (Loading through /proc/self/fd/N would be
+  // tighter still, but a library then cannot find its own folder with
+  // dladdr, as the URDF library does for its bundled robots.)
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0)
+    throw LoadError(describe(file) + ": cannot open: " + std::strerror(errno));
+  struct stat before {};
+  const bool stat_ok = ::fstat(fd, &before) == 0;
+  const std::string hash = stat_ok ? content_hash_of_descriptor(fd) : "";
+  if (hash.empty()) {
+    ::close(fd);
+    throw LoadError(describe(file) + ": cannot read the library");
+  }
   auto library = std::make_shared<boost::dll::shared_library>();
   boost::system::error_code dll_ec;
   library->load(
       boost::dll::fs::path(file.string()),
       boost::dll::load_mode::rtld_local | boost::dll::load_mode::rtld_now,
       dll_ec);
+  struct stat after {
+  }, at_path{};
+  const bool same =
+      ::fstat(fd, &after) == 0 && ::stat(file.c_str(), &at_path) == 0 &&
+      unchanged(before, after) && at_path.st_dev == before.st_dev &&
+      at_path.st_ino == before.st_ino;
+  ::close(fd);
   if (dll_ec)
     throw LoadError(describe(file) +
                     ": cannot load library: " + dll_ec.message());
+  if (!same)
+    throw LoadError(describe(file) +
+                    ": the file changed while it was loaded (what was hashed "
+                    "is not what was loaded); load it again");
   if (!library->has(BIS_ENTRY_SYMBOL))
     throw LoadError(describe(file) + ": missing entry symbol '" +
                     BIS_ENTRY_SYMBOL + "' (not a bis plugin library?)");
@@ -299,7 +338,6 @@ void PluginRegistry::load_library(const std::filesystem::path& file,
     throw LoadError(describe(file) + ": library lists " +
                     std::to_string(lib->plugin_count) +
                     " plugins but gives no table");
-  const std::string hash = content_hash(file);
   const auto files = declared_files(file, *lib);
   std::vector<Plugin> loaded;
   for (uint32_t i = 0; i < lib->plugin_count; ++i) {

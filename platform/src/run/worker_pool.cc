@@ -4,9 +4,11 @@
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -14,6 +16,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "io/input_manifest.h"
 #include "io/little_endian.h"
 #include "io/proto_io.h"
 #include "loader/params.h"
@@ -65,14 +68,49 @@ bool read_frame(int fd, std::string* payload) {
   return read_exact(fd, payload->data(), payload->size());
 }
 
+// The code a process runs the plan with: its own executable (by inode: a
+// running executable cannot be written to, only replaced) and, for every
+// plugin the plan uses, the library and data files it loaded, by the hashes
+// taken when they were loaded. The parent's is what the provenance records;
+// a worker whose own differs (a file swapped since) refuses its episodes.
+InputManifest code_identity(const RunPlan& plan) {
+  InputManifest out;
+  struct stat self {};
+  if (::stat("/proc/self/exe", &self) == 0)
+    out.push_back({"the bis executable", "inode " +
+                                             std::to_string(self.st_dev) + ":" +
+                                             std::to_string(self.st_ino)});
+  std::vector<const Plugin*> plugins;
+  for (const auto& c : plan.configs)
+    for (const Plugin* p : {c.robot, c.controller}) plugins.push_back(p);
+  for (const Plugin* p : {plan.human.planar_model, plan.human.spatial_model,
+                          plan.human.policy, plan.human.controller})
+    if (p != nullptr) plugins.push_back(p);
+  std::sort(plugins.begin(), plugins.end());
+  plugins.erase(std::unique(plugins.begin(), plugins.end()), plugins.end());
+  for (const Plugin* p : plugins) {
+    const std::string who =
+        std::string(kind_name(p->kind())) + " '" + std::string(p->name()) + "'";
+    out.push_back({who + " library " + p->path.string(), p->content_hash});
+    for (const DataFile& f : p->data_files)
+      out.push_back({who + " data " + f.path, f.content_hash});
+  }
+  std::sort(out.begin(), out.end(), [](const InputItem& a, const InputItem& b) {
+    return a.what < b.what;
+  });
+  return out;
+}
+
 // The plan as the workers receive it: the result skeleton (configurations
-// with their parameters, options) and every scenario.
+// with their parameters, options), every scenario, and the code identity
+// the parent ran with.
 std::string plan_message(const RunPlan& plan) {
   std::string out;
   put_frame(&out, serialize_deterministic(result_skeleton(plan)));
   put_u32(&out, static_cast<uint32_t>(plan.scenarios.size()));
   for (const auto& s : plan.scenarios)
     put_frame(&out, serialize_deterministic(s.scenario));
+  put_frame(&out, manifest_text(code_identity(plan)));
   return out;
 }
 
@@ -362,11 +400,26 @@ int worker_main(const std::string& plugins, const LibraryConfig& config,
         throw std::runtime_error("malformed plan");
     }
     if (needs_human_agents(plan)) plan.human = default_human(registry);
+    InputManifest expected;
+    if (!read_frame(in_fd, &blob) || !parse_manifest(blob, &expected))
+      throw std::runtime_error("malformed plan");
+    // Episodes run only with the code the parent's provenance records.
+    const std::string change = manifest_change(expected, code_identity(plan));
     char task[8];
     while (read_exact(in_fd, task, sizeof(task))) {
       // The task is the episode's global index (put_u64).
       const size_t k = get_u64(task);
-      const bis::v1::Episode e = run_episode(episode_request(plan, k));
+      bis::v1::Episode e;
+      if (change.empty()) {
+        e = run_episode(episode_request(plan, k));
+      } else {
+        e = episode_identity(plan, k);
+        e.set_status(bis::v1::Episode::FAILED);
+        e.set_reason(
+            "not run: this worker loaded other code than the "
+            "sweep's provenance records (" +
+            change + ")");
+      }
       std::string out;
       put_frame(&out, serialize_deterministic(e));
       if (!write_all(out_fd, out.data(), out.size())) return 0;
