@@ -90,10 +90,6 @@ int run_replay(const std::vector<std::string>& args) {
     const auto registry = host::load_plugins(FLAGS_plugins);
     const auto& configuration = result.configurations(c);
     const host::ConfigSpec spec = host::config_spec(configuration, registry);
-    const std::filesystem::path where =
-        FLAGS_scenarios.empty()
-            ? host::default_scenarios_dir(result, bundled_scenarios_dir())
-            : std::filesystem::path(FLAGS_scenarios);
     // The scenario gives the frame period; without a trace it is needed to
     // run the episode again.
     double dt = 0.05;
@@ -102,8 +98,9 @@ int run_replay(const std::vector<std::string>& args) {
     bis::v1::Episode traced;
     const bis::v1::Episode* episode = &stored;
     try {
-      const host::LoadedScenario scenario =
-          host::find_scenario(where, stored.scenario(), result.options());
+      // Only the scenario file it was run on (by content hash) will do.
+      const host::LoadedScenario scenario = host::locate_scenario(
+          result, stored.scenario(), FLAGS_scenarios, bundled_scenarios_dir());
       dt = scenario.scenario.frame_period();
       lengths = host::scaled_for(scenario.scenario, lengths);
       if (!stored.has_trace()) {
@@ -112,12 +109,13 @@ int run_replay(const std::vector<std::string>& args) {
         std::fprintf(stderr, "re-simulated %s on %s with its trace\n",
                      configuration.id().c_str(), stored.scenario().c_str());
       }
-    } catch (const host::FileError&) {
+    } catch (const host::FileError& e) {
+      // A stored trace needs no re-simulation, only the frame period.
       if (!stored.has_trace()) throw;
       std::fprintf(stderr,
-                   "note: scenario '%s' not found in %s; assuming %g s "
-                   "frames and the unscaled world's lengths\n",
-                   stored.scenario().c_str(), where.c_str(), dt);
+                   "note: %s; drawing the stored trace with %g s frames and "
+                   "the unscaled world's lengths\n",
+                   e.what(), dt);
     }
     // The heading names the parameters that tell this configuration from
     // the others of its method; the full id is under it.

@@ -87,10 +87,13 @@ int run_report(const std::vector<std::string>& args) {
     selection.robot = FLAGS_trace_robot;
     selection.methods = split_list(FLAGS_trace_methods);
     selection.scenario = FLAGS_trace_scenario;
-    selection.scenarios =
-        FLAGS_scenarios.empty()
-            ? host::default_scenarios_dir(result, bundled_scenarios_dir())
-            : std::filesystem::path(FLAGS_scenarios);
+    selection.scenarios = FLAGS_scenarios;
+    selection.bundled = bundled_scenarios_dir();
+    // A file from before results recorded their scenarios' hashes cannot
+    // name the files it ran on: the figures that need none are drawn, and
+    // the page says why the trajectories are missing.
+    if (result.provenance().inputs_size() == 0 && FLAGS_scenarios.empty())
+      selection.best_effort = true;
     std::filesystem::create_directories(FLAGS_out);
     const std::filesystem::path path =
         std::filesystem::path(FLAGS_out) / "report.html";

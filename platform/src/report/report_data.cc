@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "io/input_manifest.h"
 #include "io/proto_io.h"
+#include "loader/content_hash.h"
 #include "loader/instances.h"
 #include "loader/params.h"
 #include "report/config_labels.h"
@@ -69,7 +71,7 @@ void trace_episodes(const bis::v1::ResultFile& result,
     throw AnalysisError("--episode: scenario '" + data->scenario +
                         "' is not in the result");
   const LoadedScenario scenario =
-      find_scenario(sel.scenarios, data->scenario, result.options());
+      locate_scenario(result, data->scenario, sel.scenarios, sel.bundled);
   *dt = scenario.scenario.frame_period();
   data->frame_period = *dt;
   data->collision_distance =
@@ -155,27 +157,78 @@ ConfigSpec config_spec(const bis::v1::Configuration& configuration,
   return spec;
 }
 
-std::filesystem::path default_scenarios_dir(
-    const bis::v1::ResultFile& result, const std::filesystem::path& bundled) {
-  std::error_code ec;
-  if (!result.experiment().empty() &&
-      result.experiment().find('/') == std::string::npos &&
-      std::filesystem::is_directory(bundled / result.experiment(), ec))
-    return bundled / result.experiment();
-  return bundled / "paper";
+namespace {
+
+bool has_scenario_extension(const std::filesystem::path& p) {
+  const auto ext = p.extension().string();
+  return ext == ".txtpb" || ext == ".binpb" || ext == ".pbtxt" ||
+         ext == ".textproto" || ext == ".pb";
 }
 
-LoadedScenario find_scenario(const std::filesystem::path& where,
-                             const std::string& name,
-                             const bis::v1::Options& options) {
+}  // namespace
+
+LoadedScenario locate_scenario(const bis::v1::ResultFile& result,
+                               const std::string& name,
+                               const std::filesystem::path& given,
+                               const std::filesystem::path& bundled) {
   const ScenarioRules rules{
       .default_interactive =
-          options.human_mode() == bis::v1::Options::INTERACTIVE,
-      .lookahead = options.frame_timing() == bis::v1::Options::BIS_LOOKAHEAD};
-  for (auto& s : load_scenarios(where, rules))
-    if (s.scenario.name() == name) return std::move(s);
-  throw FileError(where.string() + ": no scenario named '" + name +
-                  "' (pass --scenarios=DIR)");
+          result.options().human_mode() == bis::v1::Options::INTERACTIVE,
+      .lookahead =
+          result.options().frame_timing() == bis::v1::Options::BIS_LOOKAHEAD};
+  const InputManifest inputs = stored_manifest(result.provenance());
+  const std::string* hash = find_input(inputs, "scenario '" + name + "'");
+  if (hash == nullptr) {
+    if (given.empty())
+      throw FileError("scenario '" + name +
+                      "': the result records no content hash for it (written "
+                      "before bis kept them), so the file it ran on cannot be "
+                      "found; pass --scenarios=DIR holding that file");
+    for (auto& s : load_scenarios(given, rules))
+      if (s.scenario.name() == name) return std::move(s);
+    throw FileError(given.string() + ": no scenario named '" + name + "'");
+  }
+  std::error_code ec;
+  std::vector<std::filesystem::path> places;
+  if (!given.empty()) {
+    places.push_back(given);
+  } else {
+    for (const auto& e : std::filesystem::directory_iterator(bundled, ec))
+      if (e.is_directory(ec)) places.push_back(e.path());
+    std::sort(places.begin(), places.end());
+  }
+  std::string same_name;  // a file of that name with other content
+  for (const auto& place : places) {
+    std::vector<std::filesystem::path> files;
+    if (std::filesystem::is_directory(place, ec)) {
+      for (const auto& e : std::filesystem::directory_iterator(place, ec))
+        if (e.is_regular_file(ec) && has_scenario_extension(e.path()))
+          files.push_back(e.path());
+      std::sort(files.begin(), files.end());
+    } else {
+      files.push_back(place);
+    }
+    for (const auto& f : files) {
+      if (content_hash(f) != *hash) {
+        if (same_name.empty() && f.stem() == name) same_name = f.string();
+        continue;
+      }
+      for (auto& s : load_scenarios(f, rules))
+        if (s.scenario.name() == name) return std::move(s);
+    }
+  }
+  std::string where = given.string();
+  if (given.empty()) {
+    for (const auto& p : places)
+      where += (where.empty() ? "" : ", ") + p.filename().string();
+    where = "the bundled sets (" + where + ")";
+  }
+  throw FileError("scenario '" + name + "' (" + *hash +
+                  "): no file with the content it was run on in " + where +
+                  (same_name.empty()
+                       ? std::string()
+                       : "; " + same_name + " has its name but other content") +
+                  " (pass --scenarios=DIR holding the file it was run on)");
 }
 
 bis::v1::Episode resimulate(const bis::v1::ResultFile& result,

@@ -27,18 +27,18 @@ namespace bis::host {
 ConfigSpec config_spec(const bis::v1::Configuration& configuration,
                        const PluginRegistry& registry);
 
-/// The scenario folder a result most likely came from: `bundled`/<its
-/// experiment name> when that folder exists (the bundled experiments name
-/// their folder after themselves), else `bundled`/paper.
-std::filesystem::path default_scenarios_dir(
-    const bis::v1::ResultFile& result, const std::filesystem::path& bundled);
-
-/// The scenario called `name` from a file or folder, validated under the
-/// rules of `options` (the result's: an interactive result's humans need
-/// no recording); throws FileError naming the folder when there is none.
-LoadedScenario find_scenario(const std::filesystem::path& where,
-                             const std::string& name,
-                             const bis::v1::Options& options);
+/// The scenario `name` of `result` as it was run: the file whose content
+/// hash the result's provenance records for it, searched in `given` (a file
+/// or folder) when it is not empty, else in every bundled set (each folder
+/// of `bundled`), and validated under the result's options. Throws
+/// FileError naming the scenario, its hash and where it looked when no file
+/// has that content (saying which same-named file differs), and for a
+/// result that records no hash (written before bis kept them) when `given`
+/// is empty: such a scenario is looked up by name in `given` only.
+LoadedScenario locate_scenario(const bis::v1::ResultFile& result,
+                               const std::string& name,
+                               const std::filesystem::path& given,
+                               const std::filesystem::path& bundled);
 
 /// Runs configuration `configuration` of `result` on `scenario` again with
 /// the result's options and tracing on. Seeds derive from the scenario and
@@ -69,8 +69,10 @@ struct ReportSelection {
   std::vector<std::string> methods;
   /// Scenario name; empty: the result's first scenario.
   std::string scenario;
-  /// Where to find it (file or folder).
+  /// Where to find it (file or folder); empty: the bundled sets under
+  /// `bundled`, by the content hash the result records (locate_scenario).
   std::filesystem::path scenarios;
+  std::filesystem::path bundled;
   /// When true, a failure to re-simulate becomes a note in the report
   /// instead of an exception (bis leaderboard must not fail for it).
   bool best_effort = false;
