@@ -42,19 +42,20 @@ const std::vector<Command>& commands() {
        "[--results=DIR|FILE] "
        "[--contender=FILE.experiment] [--contender_results=FILE,...] "
        "[--markdown=FILE] [--report=FILE|none] [--resamples=N] [--splits=N] "
-       "[--jobs=N] [--force]",
+       "[--jobs=N] [--python=FILE.py:Class,...] [--force]",
        "tools/cmd_leaderboard.cc",
-       "plugins,urdf,package_path,force,jobs,experiment", &run_leaderboard},
+       "plugins,urdf,package_path,python,force,jobs,experiment",
+       &run_leaderboard},
       {"report", "an offline HTML page with the paper's figures for a result",
        "bis report RESULT --out=DIR [--scenarios=DIR] [--trace_robot=NAME] "
        "[--trace_methods=a,b] [--trace_scenario=NAME] [--force]",
-       "tools/cmd_report.cc", "plugins,urdf,package_path,out,force,scenarios",
-       &run_report},
+       "tools/cmd_report.cc",
+       "plugins,urdf,package_path,python,out,force,scenarios", &run_report},
       {"replay", "an animated offline HTML view of one episode",
        "bis replay RESULT --episode=K|SCENARIO [--configuration=N|ID] "
        "--out=FILE.html [--scenarios=DIR] [--force]",
-       "tools/cmd_replay.cc", "plugins,urdf,package_path,out,force,scenarios",
-       &run_replay},
+       "tools/cmd_replay.cc",
+       "plugins,urdf,package_path,python,out,force,scenarios", &run_replay},
       {"frontier",
        "trade-off points, frontiers, hybrid scores and areas of a result",
        "bis frontier RESULT [--format=text|json]", "tools/cmd_frontier.cc",

@@ -73,9 +73,10 @@ if(BIS_WITH_MPI)
   target_compile_definitions(host_distributed_test PRIVATE
                              BIS_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
-# Reliability: faulty plugins in one sweep, kill -9 and resume, malformed
+# Reliability: faulty plugins in one sweep, a result's identity (swapped
+# libraries, scenarios found by content), kill -9 and resume, malformed
 # inputs, plugin trust (ctest -L reliability).
-foreach(t fault journal malformed_input trust)
+foreach(t fault identity journal malformed_input trust)
   bis_add_host_test(host_${t}_test SOURCES ${t}_test.cc LABELS reliability)
 endforeach()
 # The report and replay pages in headless Chromium (screenshots land in

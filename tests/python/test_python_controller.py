@@ -195,3 +195,89 @@ def test_the_class_and_its_imports_are_in_the_results_identity(
     assert second[str(controller)] != first[str(controller)]
     assert (second[str(tmp_path / "helper_gain.py")] ==
             first[str(tmp_path / "helper_gain.py")])
+
+
+SLOW = """\
+import time
+
+import numpy as np
+
+
+class Slow:
+    name = "py_slow"
+    params = {{"unused": (0.0, 0.0, 1.0, "No effect.")}}
+
+    def __init__(self, params):
+        pass
+
+    def compute_control(self, input):
+        time.sleep(0.002)
+        return {factor} * np.asarray(input.u0)
+"""
+
+
+def test_an_edited_class_is_refused_when_a_killed_sweep_resumes(
+        source_dir, tmp_path):
+    """The journal keeps the sweep's inputs item by item: a class edited
+    between the kill and --resume is named, and no episode of the old code
+    is mixed with the new."""
+    import os
+    import signal
+    import subprocess
+    import time
+    controller = tmp_path / "slow.py"
+    controller.write_text(SLOW.format(factor=1.0))
+    experiment = small_experiment(tmp_path, source_dir, "py_slow")
+    out = tmp_path / "slow.binpb"
+    args = [os.environ["BIS_BINARY"], "sweep", "--quiet", "--jobs=1",
+            f"--python={controller}:Slow", f"--experiment={experiment}",
+            f"--out={out}"]
+    sweep = subprocess.Popen(args, stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL)
+    journal = tmp_path / "slow.binpb.journal"
+    for _ in range(400):
+        if journal.exists() and journal.stat().st_size > 0:
+            break
+        time.sleep(0.025)
+    sweep.send_signal(signal.SIGKILL)
+    sweep.wait()
+    assert journal.exists() and not out.exists()
+    controller.write_text(SLOW.format(factor=0.5))
+    done = subprocess.run(args + ["--resume"], capture_output=True, text=True,
+                          check=False)
+    assert done.returncode == 2, done.stderr
+    assert done.stderr.count("\n") == 1, done.stderr
+    assert (f"journal of other inputs (controller 'py_slow' data {controller}:"
+            f" sha1:") in done.stderr, done.stderr
+    assert not out.exists()
+
+
+def test_an_edited_class_reruns_a_cached_leaderboard_track(
+        source_dir, tmp_path, bis_command):
+    """A track's cached result is reused only for the same inputs: after an
+    edit of the class the track is swept again, the line says which file
+    changed, and the numbers are the new code's."""
+    (tmp_path / "helper_gain.py").write_text("GAIN = 1.0\n")
+    controller = tmp_path / "scaled.py"
+    experiment = small_experiment(tmp_path, source_dir, "scaled")
+    results = tmp_path / "results"
+
+    def board(factor):
+        controller.write_text(PASS_THROUGH.format(factor=factor))
+        code, _, err = bis_command(
+            "leaderboard", f"--python={controller}:Scaled",
+            f"--experiment={experiment}", f"--results={results}",
+            "--report=none", "--resamples=50", "--splits=10")
+        assert code == 0, err
+        r = bis.load(str(results / "small.binpb"))
+        e = r.episodes
+        return err, e[e["controller"] == "scaled"]["efficiency"]
+
+    _, first = board(1.0)
+    err, again = board(1.0)
+    assert "reusing" in err, err
+    err, second = board(0.2)
+    assert f"rerunning {results / 'small.binpb'}: controller 'scaled' data " \
+           f"{controller}: sha1:" in err, err
+    assert not np.array_equal(first, second)
+    assert np.array_equal(first, again)
