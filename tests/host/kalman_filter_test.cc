@@ -60,6 +60,36 @@ TEST(KalmanFilter, AngularInnovationWraps) {
   EXPECT_NEAR(kf.mean()[0], M_PI, 1e-12);  // halfway, P = R
 }
 
+// Exact measurements (sigma_m = 0): S = P + R is singular (0, or rank n_u
+// from Q), and the estimate is the measurement itself, with P = 0; with or
+// without control noise, with or without shared sequences.
+TEST(KalmanFilter, ZeroMeasurementNoiseGivesTheMeasurement) {
+  MatN f = MatN::Zero(4, 4), g = MatN::Zero(4, 2), a, b;
+  f.block(0, 2, 2, 2).setIdentity();
+  g.block(2, 0, 2, 2).setIdentity();
+  discretize(f, g, 0.05, &a, &b);
+  for (const double control_sigma : {0.0, 0.02}) {
+    for (const bool share : {true, false}) {
+      KalmanFilter kf;
+      kf.set_shared_sequences(share);
+      VecN z(4);
+      z << 1, 2, 3, 4;
+      kf.reset(z, 0.0, control_sigma, 0);
+      for (int k = 1; k < 5; ++k) {
+        VecN predicted = kf.mean();
+        predicted[0] += 0.3;  // a prediction that misses the truth
+        kf.predict(predicted, a, b);
+        z << 1 + k, 2 - k, 3 * k, 0.5 * k;
+        kf.update(z);
+        for (int i = 0; i < 4; ++i) {
+          EXPECT_EQ(kf.mean()[i], z[i]) << control_sigma << " step " << k;
+          for (int j = 0; j < 4; ++j) EXPECT_EQ(kf.covariance()(i, j), 0);
+        }
+      }
+    }
+  }
+}
+
 TEST(WrapAngle, RangeIsOpenBelowClosedAbove) {
   EXPECT_DOUBLE_EQ(wrap_angle(M_PI), M_PI);
   EXPECT_DOUBLE_EQ(wrap_angle(-M_PI), M_PI);

@@ -235,7 +235,8 @@ void KalmanFilter::reset(const VecN& first_measurement,
   track_ = nullptr;
   step_ = 0;
   pending_ = false;
-  own_ = !share_;
+  // Exact measurements need no covariance sequence (see update()).
+  own_ = !share_ || measurement_var_ == 0;
 }
 
 void KalmanFilter::predict(const VecN& predicted_mean, const MatN& a,
@@ -254,6 +255,16 @@ void KalmanFilter::predict(const VecN& predicted_mean, const MatN& a,
 
 void KalmanFilter::update(const VecN& measurement) {
   const auto n = mean_.size();
+  if (measurement_var_ == 0) {
+    // R = 0: the measurement is the state, so the filter degenerates to it
+    // (K = I, P+ = 0). The general formulas would factor S = P + R, which is
+    // singular here (zero, or rank n_u from Q alone) and yields NaN.
+    mean_ = measurement;
+    covariance_.setZero(n, n);
+    gain_.setIdentity(n, n);
+    ++step_;
+    return;
+  }
   VecN innovation = measurement - mean_;
   for (Eigen::Index i = 0; i < n; ++i) {
     if ((angular_ >> i) & 1u) innovation[i] = wrap_angle(innovation[i]);

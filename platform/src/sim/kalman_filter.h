@@ -16,6 +16,8 @@ using MatN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0,
 /// The benchmark's estimator (docs/original-semantics.md, "Noise and
 /// estimation"): x+ = A x + B u, Q = B B^T sigma_u^2, R = I sigma_m^2,
 /// P0 = R, x0 = the first measurement, Joseph-form covariance update.
+/// With sigma_m = 0 (exact measurements) every update sets the estimate to
+/// the measurement and P to 0: the limit of the filter as R -> 0.
 /// The mean is propagated by the caller (through the nonlinear dynamics);
 /// the filter propagates the covariance with the linearisation A.
 ///
