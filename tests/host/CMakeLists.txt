@@ -78,6 +78,10 @@ endif()
 foreach(t fault journal malformed_input trust)
   bis_add_host_test(host_${t}_test SOURCES ${t}_test.cc LABELS reliability)
 endforeach()
+# Scenario files and bis generate: exact sensing, every enum and number
+# range-checked, generate's flags and sets (ctest -L reliability).
+bis_add_host_test(host_scenario_integrity_test
+                  SOURCES scenario_integrity_test.cc LABELS reliability)
 # The report and replay pages in headless Chromium (screenshots land in
 # tests/screenshots of the build folder).
 bis_add_host_test(host_report_test SOURCES report_test.cc)

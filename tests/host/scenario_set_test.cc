@@ -176,24 +176,30 @@ TEST(ScenarioValidation, ShapesAndPathsAreChecked) {
   };
   const Case cases[] = {
       {"shape { sphere { radius: nan } }",
-       "obstacles[0].shape.sphere.radius: expected a finite number > 0 (m)"},
+       "obstacles[0].shape.sphere.radius: expected a number in (0, 10000] "
+       "(m), got nan"},
       {"shape { capsule { radius: 1 half_axis { y: inf } } }",
-       "obstacles[0].shape.capsule.half_axis: expected finite numbers (m)"},
+       "obstacles[0].shape.capsule.half_axis.y: expected a number in "
+       "[-10000, 10000] (m), got inf"},
       {"shape { box { half_extents { x: 1 y: -1 z: 1 } } }",
-       "obstacles[0].shape.box.half_extents: expected finite numbers > 0 (m)"},
+       "obstacles[0].shape.box.half_extents.y: expected a number in (0, "
+       "10000] (m), got -1"},
       {"shape { box { half_extents { x: 1 y: 1 z: 1 } yaw: inf } }",
-       "obstacles[0].shape.box.yaw: expected a finite number (rad)"},
+       "obstacles[0].shape.box.yaw: expected a number in [-2 pi, 2 pi] "
+       "(rad), got inf"},
       {"shape { } position { x: 1 }",
        "obstacles[0].shape: expected one of sphere, capsule, box"},
       {"shape { sphere { radius: 1 } } position { x: nan }",
-       "obstacles[0].position: expected finite numbers"},
+       "obstacles[0].position.x: expected a number in [-10000, 10000] (m), "
+       "got nan"},
       {"shape { sphere { radius: 1 } } path { waypoints { time: 0 } "
        "waypoints { time: inf } }",
-       "obstacles[0].path.waypoints[1].time: expected a finite time > "
-       "waypoints[0].time (s), got inf"},
+       "obstacles[0].path.waypoints[1].time: expected a time > "
+       "waypoints[0].time and <= 10000000 (s), got inf"},
       {"shape { sphere { radius: 1 } } path { waypoints { time: 0 } "
        "waypoints { time: 1 position { z: nan } } }",
-       "obstacles[0].path.waypoints[1].position: expected finite numbers"},
+       "obstacles[0].path.waypoints[1].position.z: expected a number in "
+       "[-10000, 10000] (m), got nan"},
   };
   for (const Case& c : cases) {
     const std::string text = std::string(kHead) + human("h0", 0) +
@@ -213,16 +219,17 @@ TEST(ScenarioValidation, ShapesAndPathsAreChecked) {
   }
 }
 
-TEST(ScenarioValidation, LengthScaleIsAFiniteNumberNotBelowZero) {
+TEST(ScenarioValidation, LengthScaleIsUnsetOrWithinItsRange) {
   const std::string world = std::string(kHead) + human("h0", 0);
   for (const char* ok :
-       {"", "length_scale: 0", "length_scale: 0.1", "length_scale: 2"})
+       {"", "length_scale: 0", "length_scale: 0.1", "length_scale: 2",
+        "length_scale: 0.001", "length_scale: 1000"})
     EXPECT_EQ(error_of(parse(world + ok)), "") << ok;
-  for (const char* bad : {"length_scale: -0.1", "length_scale: -inf",
-                          "length_scale: inf", "length_scale: nan"})
-    EXPECT_EQ(error_of(parse(world + bad)),
-              "s.txtpb: length_scale: expected a finite number >= 0 (0 or "
-              "unset: 1)")
+  for (const char* bad : {"-0.1", "-inf", "inf", "nan", "0.0001", "1001"})
+    EXPECT_EQ(error_of(parse(world + "length_scale: " + bad)),
+              std::string("s.txtpb: length_scale: expected 0 (unset: 1) or a "
+                          "number in [0.001, 1000], got ") +
+                  bad)
         << bad;
 }
 
@@ -237,10 +244,10 @@ TEST(ScenarioValidation, TheRobotLeavesTheHumanFieldsUnset) {
   EXPECT_EQ(error_of(robot("radius: -0")), "");
   EXPECT_EQ(error_of(robot("radius: 0.5")),
             "s.txtpb: agents[0].radius: expected 0 for the ROBOT agent (its "
-            "bodies come from its model)");
+            "bodies come from its model), got 0.5");
   EXPECT_EQ(error_of(robot("behaviour: INTERACTIVE")),
             "s.txtpb: agents[0].behaviour: expected unspecified for the ROBOT "
-            "agent");
+            "agent, got INTERACTIVE");
 }
 
 TEST(ScenarioValidation, AHumansBehaviourIsOneItKnows) {
@@ -248,7 +255,7 @@ TEST(ScenarioValidation, AHumansBehaviourIsOneItKnows) {
       std::string(kHead) + human("h0", 0, 2, "behaviour: 7");
   EXPECT_EQ(error_of(parse(text)),
             "s.txtpb: agents[1].behaviour: expected REPLAYED or INTERACTIVE "
-            "(or unset)");
+            "(or unset), got 7");
 }
 
 // Whether a plan loads the interactive human's plugins.

@@ -1,6 +1,7 @@
 #include "scenario/scenario_set.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <unordered_map>
 
@@ -21,8 +22,41 @@ void expect(bool ok, const std::filesystem::path& path,
     throw FileError(path.string() + ": " + field + ": expected " + expected);
 }
 
-bool finite(const bis::v1::Vec3& v) {
-  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+// lo <= v <= hi, or (lo < v <= hi) when `open_low`; NaN fails either way.
+// The message states the range and the value found.
+void expect_in(double v, double lo, double hi,
+               const std::filesystem::path& path, const std::string& field,
+               const std::string& unit, bool open_low = false) {
+  const bool ok = (open_low ? v > lo : v >= lo) && v <= hi;
+  expect(ok, path, field,
+         "a number in " + std::string(open_low ? "(" : "[") + format_value(lo) +
+             ", " + format_value(hi) + "] (" + unit + "), got " +
+             format_value(v));
+}
+
+// Each component of `v` within [-bound, bound], named field.x, .y, .z.
+void expect_vec(const bis::v1::Vec3& v, double bound,
+                const std::filesystem::path& path, const std::string& field,
+                const std::string& unit) {
+  expect_in(v.x(), -bound, bound, path, field + ".x", unit);
+  expect_in(v.y(), -bound, bound, path, field + ".y", unit);
+  expect_in(v.z(), -bound, bound, path, field + ".z", unit);
+}
+
+void expect_point_state(const bis::v1::PointState& st,
+                        const std::filesystem::path& path,
+                        const std::string& where) {
+  expect_vec(st.position(), kMaxLength, path, where + ".position", "m");
+  expect_vec(st.velocity(), kMaxSpeed, path, where + ".velocity", "m/s");
+  expect_vec(st.acceleration(), kMaxAcceleration, path, where + ".acceleration",
+             "m/s^2");
+}
+
+// An enum value as found: its name when it has one, else its number.
+std::string enum_value(int value,
+                       const google::protobuf::EnumDescriptor* descriptor) {
+  const auto* v = descriptor->FindValueByNumber(value);
+  return v != nullptr ? v->name() : std::to_string(value);
 }
 
 bool is_scenario_file(const std::filesystem::path& p) {
@@ -33,22 +67,34 @@ bool is_scenario_file(const std::filesystem::path& p) {
 
 }  // namespace
 
+std::string format_value(double v) {
+  char fixed[400];
+  const auto r =
+      std::to_chars(fixed, fixed + sizeof(fixed), v, std::chars_format::fixed);
+  if (r.ec != std::errc() || r.ptr - fixed > 8) return format_number(v);
+  return std::string(fixed, r.ptr);
+}
+
 void validate_scenario(const bis::v1::Scenario& s,
                        const std::filesystem::path& path,
                        const ScenarioRules& rules) {
   using bis::v1::Agent;
-  expect(std::isfinite(s.frame_period()) && s.frame_period() > 0, path,
-         "frame_period", "a finite number > 0 (seconds per frame)");
+  expect_in(s.frame_period(), kMinFramePeriod, kMaxFramePeriod, path,
+            "frame_period", "seconds per frame");
   expect(s.frame_count() > 0 && s.frame_count() <= kMaxFrameCount, path,
-         "frame_count", "1 to " + std::to_string(kMaxFrameCount));
-  expect(std::isfinite(s.noise().measurement_sigma()) &&
-             s.noise().measurement_sigma() >= 0,
-         path, "noise.measurement_sigma", "a finite number >= 0");
-  expect(std::isfinite(s.noise().control_sigma()) &&
-             s.noise().control_sigma() >= 0,
-         path, "noise.control_sigma", "a finite number >= 0");
-  expect(std::isfinite(s.length_scale()) && s.length_scale() >= 0, path,
-         "length_scale", "a finite number >= 0 (0 or unset: 1)");
+         "frame_count",
+         "1 to " + std::to_string(kMaxFrameCount) + ", got " +
+             std::to_string(s.frame_count()));
+  expect_in(s.noise().measurement_sigma(), 0, kMaxSigma, path,
+            "noise.measurement_sigma", "state units");
+  expect_in(s.noise().control_sigma(), 0, kMaxSigma, path,
+            "noise.control_sigma", "control units");
+  expect(s.length_scale() == 0 || (s.length_scale() >= kMinLengthScale &&
+                                   s.length_scale() <= kMaxLengthScale),
+         path, "length_scale",
+         "0 (unset: 1) or a number in [" + format_value(kMinLengthScale) +
+             ", " + format_value(kMaxLengthScale) + "], got " +
+             format_value(s.length_scale()));
   // Every id given so far, with where it was given ("agents[1]").
   std::unordered_map<std::string, std::string> ids;
   auto unique_id = [&](const std::string& id, const std::string& where) {
@@ -62,35 +108,49 @@ void validate_scenario(const bis::v1::Scenario& s,
   for (int i = 0; i < s.agents_size(); ++i) {
     const auto& a = s.agents(i);
     const std::string where = "agents[" + std::to_string(i) + "]";
-    expect(a.role() != Agent::ROLE_UNSPECIFIED, path, where + ".role",
-           "ROBOT or HUMAN");
+    // Open enums: a file may carry any number, which no branch below would
+    // take (an agent of role 99 would silently drop out of the world).
+    expect(a.role() == Agent::ROBOT || a.role() == Agent::HUMAN, path,
+           where + ".role",
+           "ROBOT or HUMAN, got " +
+               enum_value(a.role(), Agent::Role_descriptor()));
+    const std::string behaviour =
+        enum_value(a.behaviour(), Agent::Behaviour_descriptor());
     expect(a.goals_size() > 0, path, where + ".goals", "at least one goal");
     for (int g = 0; g < a.goals_size(); ++g) {
-      expect(finite(a.goals(g).position()) && finite(a.goals(g).velocity()),
-             path, where + ".goals[" + std::to_string(g) + "]",
-             "finite numbers");
+      const std::string goal = where + ".goals[" + std::to_string(g) + "]";
+      expect_vec(a.goals(g).position(), kMaxLength, path, goal + ".position",
+                 "m");
+      expect_vec(a.goals(g).velocity(), kMaxSpeed, path, goal + ".velocity",
+                 "m/s");
     }
+    expect_point_state(a.initial(), path, where + ".initial");
+    for (int r = 0; r < a.recorded_size(); ++r)
+      expect_point_state(a.recorded(r), path,
+                         where + ".recorded[" + std::to_string(r) + "]");
     if (a.role() == Agent::ROBOT) {
       ++robots;
       expect(a.behaviour() == Agent::BEHAVIOUR_UNSPECIFIED, path,
-             where + ".behaviour", "unspecified for the ROBOT agent");
+             where + ".behaviour",
+             "unspecified for the ROBOT agent, got " + behaviour);
       expect(a.radius() == 0, path, where + ".radius",
-             "0 for the ROBOT agent (its bodies come from its model)");
+             "0 for the ROBOT agent (its bodies come from its model), got " +
+                 format_value(a.radius()));
     }
     if (a.role() == Agent::HUMAN) {
       ++humans;
-      expect(Agent::Behaviour_IsValid(a.behaviour()), path,
-             where + ".behaviour", "REPLAYED or INTERACTIVE (or unset)");
+      expect(a.behaviour() == Agent::BEHAVIOUR_UNSPECIFIED ||
+                 a.behaviour() == Agent::REPLAYED ||
+                 a.behaviour() == Agent::INTERACTIVE,
+             path, where + ".behaviour",
+             "REPLAYED or INTERACTIVE (or unset), got " + behaviour);
       const bool interactive = a.behaviour() == Agent::INTERACTIVE ||
                                (a.behaviour() == Agent::BEHAVIOUR_UNSPECIFIED &&
                                 rules.default_interactive);
       expect(!(interactive && rules.lookahead), path, where + ".behaviour",
              "REPLAYED with options.frame_timing BIS_LOOKAHEAD (an "
              "interactive human has no recording to look ahead in)");
-      expect(std::isfinite(a.radius()) && a.radius() >= 0, path,
-             where + ".radius", "a finite number >= 0 (m)");
-      expect(finite(a.initial().position()) && finite(a.initial().velocity()),
-             path, where + ".initial", "finite numbers");
+      expect_in(a.radius(), 0, kMaxLength, path, where + ".radius", "m");
       if (!interactive) {
         expect(a.recorded_size() == static_cast<int>(s.frame_count()), path,
                where + ".recorded",
@@ -98,42 +158,37 @@ void validate_scenario(const bis::v1::Scenario& s,
                    " recorded states (one per frame), got " +
                    std::to_string(a.recorded_size()));
       }
-      for (int r = 0; r < a.recorded_size(); ++r) {
-        const auto& st = a.recorded(r);
-        expect(finite(st.position()) && finite(st.velocity()) &&
-                   finite(st.acceleration()),
-               path, where + ".recorded[" + std::to_string(r) + "]",
-               "finite numbers");
-      }
     }
     // Unnamed agents are told apart by their index.
     if (!a.id().empty()) unique_id(a.id(), where);
   }
-  expect(robots == 1, path, "agents", "exactly one ROBOT agent");
+  expect(robots == 1, path, "agents",
+         "exactly one ROBOT agent, got " + std::to_string(robots));
   for (int j = 0; j < s.obstacles_size(); ++j) {
     const auto& o = s.obstacles(j);
     const std::string where = "obstacles[" + std::to_string(j) + "]";
     const auto& shape = o.shape();
     switch (shape.kind_case()) {
       case bis::v1::Shape::kSphere:
-        expect(std::isfinite(shape.sphere().radius()) &&
-                   shape.sphere().radius() > 0,
-               path, where + ".shape.sphere.radius", "a finite number > 0 (m)");
+        expect_in(shape.sphere().radius(), 0, kMaxLength, path,
+                  where + ".shape.sphere.radius", "m", /*open_low=*/true);
         break;
       case bis::v1::Shape::kCapsule:
-        expect(std::isfinite(shape.capsule().radius()) &&
-                   shape.capsule().radius() > 0,
-               path, where + ".shape.capsule.radius",
-               "a finite number > 0 (m)");
-        expect(finite(shape.capsule().half_axis()), path,
-               where + ".shape.capsule.half_axis", "finite numbers (m)");
+        expect_in(shape.capsule().radius(), 0, kMaxLength, path,
+                  where + ".shape.capsule.radius", "m", /*open_low=*/true);
+        expect_vec(shape.capsule().half_axis(), kMaxLength, path,
+                   where + ".shape.capsule.half_axis", "m");
         break;
       case bis::v1::Shape::kBox: {
         const auto& h = shape.box().half_extents();
-        expect(finite(h) && h.x() > 0 && h.y() > 0 && h.z() > 0, path,
-               where + ".shape.box.half_extents", "finite numbers > 0 (m)");
-        expect(std::isfinite(shape.box().yaw()), path, where + ".shape.box.yaw",
-               "a finite number (rad)");
+        const std::string field = where + ".shape.box.half_extents";
+        expect_in(h.x(), 0, kMaxLength, path, field + ".x", "m", true);
+        expect_in(h.y(), 0, kMaxLength, path, field + ".y", "m", true);
+        expect_in(h.z(), 0, kMaxLength, path, field + ".z", "m", true);
+        expect(shape.box().yaw() >= -kMaxYaw && shape.box().yaw() <= kMaxYaw,
+               path, where + ".shape.box.yaw",
+               "a number in [-2 pi, 2 pi] (rad), got " +
+                   format_value(shape.box().yaw()));
         break;
       }
       case bis::v1::Shape::KIND_NOT_SET:
@@ -151,14 +206,15 @@ void validate_scenario(const bis::v1::Scenario& s,
         const double t = wps[k].time();
         if (k == 0) {
           expect(t == 0, path, wp + ".time",
-                 "0 (paths start at frame 0), got " + format_number(t));
+                 "0 (paths start at frame 0), got " + format_value(t));
         } else {
-          expect(std::isfinite(t) && t > wps[k - 1].time(), path, wp + ".time",
-                 "a finite time > waypoints[" + std::to_string(k - 1) +
-                     "].time (s), got " + format_number(t));
+          expect(t > wps[k - 1].time() && t <= kMaxWaypointTime, path,
+                 wp + ".time",
+                 "a time > waypoints[" + std::to_string(k - 1) +
+                     "].time and <= " + format_value(kMaxWaypointTime) +
+                     " (s), got " + format_value(t));
         }
-        expect(finite(wps[k].position()), path, wp + ".position",
-               "finite numbers");
+        expect_vec(wps[k].position(), kMaxLength, path, wp + ".position", "m");
       }
       if (o.path().cyclic()) {
         expect(wps.size() >= 2, path, where + ".path.cyclic",
@@ -171,7 +227,7 @@ void validate_scenario(const bis::v1::Scenario& s,
                "the last waypoint at the first one's position");
       }
     } else {
-      expect(finite(o.position()), path, where + ".position", "finite numbers");
+      expect_vec(o.position(), kMaxLength, path, where + ".position", "m");
     }
     unique_id(o.id().empty() ? where : o.id(), where);
   }
