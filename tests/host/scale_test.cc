@@ -365,12 +365,12 @@ TEST(ScaleScenarioCli, GenerateScalesTheSetAndRefusesBadFactors) {
     EXPECT_EQ(plain.length_scale(), 0);
     EXPECT_EQ(tenth.length_scale(), 0.1);
   }
-  for (const char* bad : {"0", "-2", "nan", "inf"}) {
+  for (const char* bad : {"0", "-2", "nan", "inf", "0.0005", "1e+308"}) {
     r = run_bis(args + dir + "/bad --scale=" + bad);
     EXPECT_EQ(r.exit_code, 2) << bad;
     EXPECT_EQ(last_line(r.output),
-              std::string("bis generate: --scale: expected a finite number > "
-                          "0, got ") +
+              std::string("bis generate: --scale: expected a number in "
+                          "[0.001, 1000], got ") +
                   bad);
   }
 }

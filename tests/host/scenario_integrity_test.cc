@@ -1,6 +1,8 @@
-// Scenario files never give a silently wrong world or an error blamed on
-// the wrong party: exact sensing (measurement sigma 0) runs, out-of-range
-// enums and numbers are refused naming the scenario field.
+// Scenario files and `bis generate` never give a silently wrong world, an
+// error blamed on the wrong party, or a set that `bis run` refuses:
+// exact sensing (measurement sigma 0) runs, out-of-range enums and numbers
+// are refused naming the scenario field, and generate checks its flags and
+// what it writes with `bis run`'s checks.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -209,6 +211,99 @@ TEST(ScenarioRanges, EveryNumberIsRangeChecked) {
         refused_line(c.fixture, dir),
         "bis run: " + kInputs + "/scenarios/" + c.fixture + ": " + c.field);
   }
+}
+
+// Each bad flag: exit code 2, exactly the one line naming the flag and its
+// range, and nothing written (not even the output folder).
+TEST(GenerateFlags, EachOutOfRangeFlagIsRefusedAndWritesNothing) {
+  const struct {
+    const char* flags;
+    const char* line;
+  } cases[] = {
+      {"--fps=1e-9", "--fps: expected a number in [0.1, 10000], got 1e-09"},
+      {"--seconds=18001",
+       "--seconds: expected a number > 0 giving 1 to 360000 frames at "
+       "--fps=20 (at most 18000 s), got 18001"},
+      {"--seconds=0.01",
+       "--seconds: expected a number > 0 giving 1 to 360000 frames at "
+       "--fps=20 (at most 18000 s), got 0.01"},
+      {"--scale=1e308",
+       "--scale: expected a number in [0.001, 1000], got "
+       "1e+308"},
+      {"--count=0", "--count: expected 1 to 100000, got 0"},
+  };
+  const std::string dir = scratch_dir("integrity_generate_flags");
+  for (const auto& c : cases) {
+    const auto r = run_bis(std::string("generate --count=1 ") + c.flags +
+                           " --out=" + dir + "/set");
+    EXPECT_EQ(r.exit_code, 2) << c.flags << "\n" << r.output;
+    EXPECT_EQ(r.output, std::string("bis generate: ") + c.line + "\n")
+        << c.flags;
+    EXPECT_TRUE(std::filesystem::is_empty(dir)) << c.flags << " wrote";
+  }
+}
+
+// Whatever the flags, generate either refuses (exit code 2, nothing
+// written) or writes a set that `bis run` loads: the same validation.
+TEST(GenerateFlags, AGeneratedSetAlwaysPassesTheRunValidation) {
+  const char* flag_sets[] = {
+      "--fps=1e-9",
+      "--fps=0.1 --seconds=20",
+      "--fps=10000 --seconds=0.001",
+      "--seconds=0.01",
+      "--scale=1e308",
+      "--scale=1000 --humans=2 --obstacles=2",
+      "--scale=0.001 --obstacles=1",
+      "--scale=1e-300",
+  };
+  const std::string dir = scratch_dir("integrity_generate_valid");
+  int k = 0;
+  for (const char* flags : flag_sets) {
+    const std::string out = dir + "/set" + std::to_string(k++);
+    const auto r = run_bis(std::string("generate --count=2 --seconds=1 ") +
+                           flags + " --out=" + out);
+    if (r.exit_code != 0) {
+      EXPECT_EQ(r.exit_code, 2) << flags << "\n" << r.output;
+      EXPECT_FALSE(std::filesystem::exists(out)) << flags;
+      continue;
+    }
+    try {
+      const auto set = load_scenarios(out, ScenarioRules{});
+      EXPECT_EQ(set.size(), 2u) << flags;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << flags << ": bis generate wrote a set bis run refuses: "
+                    << e.what();
+    }
+  }
+}
+
+// A set is written whole or not at all: a target folder holding one file of
+// the set is refused and left as it was, with no staging folder beside it;
+// a folder holding other files gets the set beside them.
+TEST(GenerateFlags, ASetIsWrittenWholeOrNotAtAll) {
+  const std::string dir = scratch_dir("integrity_generate_atomic");
+  const std::string set = dir + "/set";
+  std::filesystem::create_directories(set);
+  write_text_file(set + "/scenario_001.binpb", "keep", false);
+  auto r = run_bis("generate --count=3 --seconds=1 --out=" + set);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    names.push_back(e.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"set"});
+  names.clear();
+  for (const auto& e : std::filesystem::directory_iterator(set))
+    names.push_back(e.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"scenario_001.binpb"});
+  std::filesystem::rename(set + "/scenario_001.binpb", set + "/notes.txt");
+  r = run_bis("generate --count=2 --seconds=1 --out=" + set);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(load_scenarios(set, ScenarioRules{}).size(), 2u);
+  EXPECT_TRUE(std::filesystem::exists(set + "/notes.txt"));
+  names.clear();
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    names.push_back(e.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"set"});
 }
 
 }  // namespace
