@@ -5,6 +5,7 @@
 // what it writes with `bis run`'s checks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
