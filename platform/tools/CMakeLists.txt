@@ -1,6 +1,6 @@
 # The `bis` command, one file per subcommand.
 add_executable(bis
-  main.cc commands.cc common_flags.cc summary.cc
+  main.cc commands.cc common_flags.cc flags.cc summary.cc
   cmd_diff.cc cmd_export.cc
   cmd_generate.cc cmd_plugins.cc cmd_run.cc cmd_sweep.cc cmd_leaderboard.cc cmd_frontier.cc)
 target_sources(bis PRIVATE cmd_report.cc cmd_replay.cc cmd_merge.cc

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 
 #include "command.h"
 #include "io/proto_io.h"
@@ -33,15 +35,25 @@ bool is_index(const std::string& s) {
   });
 }
 
+// The index `text` (all digits) if below `count`, else -1; an index too
+// long for any integer type is out of range too (std::stoul would throw a
+// bare "stoul").
+long long index_below(const std::string& text, int count) {
+  errno = 0;
+  const unsigned long long k = std::strtoull(text.c_str(), nullptr, 10);
+  if (errno == ERANGE || k >= static_cast<unsigned long long>(count)) return -1;
+  return static_cast<long long>(k);
+}
+
 int find_configuration(const bis::v1::ResultFile& result,
                        const std::string& key) {
   if (is_index(key)) {
-    const int c = std::stoi(key);
-    if (c >= result.configurations_size())
+    const long long c = index_below(key, result.configurations_size());
+    if (c < 0)
       throw host::AnalysisError(
           "--configuration: index " + key + " out of range (the result has " +
           std::to_string(result.configurations_size()) + ")");
-    return c;
+    return static_cast<int>(c);
   }
   for (int c = 0; c < result.configurations_size(); ++c)
     if (result.configurations(c).id() == key) return c;
@@ -50,8 +62,8 @@ int find_configuration(const bis::v1::ResultFile& result,
 
 const bis::v1::Episode& select_episode(const bis::v1::ResultFile& result) {
   if (is_index(FLAGS_episode)) {
-    const size_t k = std::stoul(FLAGS_episode);
-    if (k >= static_cast<size_t>(result.episodes_size()))
+    const long long k = index_below(FLAGS_episode, result.episodes_size());
+    if (k < 0)
       throw host::AnalysisError("--episode: index " + FLAGS_episode +
                                 " out of range (the result has " +
                                 std::to_string(result.episodes_size()) +

@@ -19,7 +19,8 @@ DECLARE_string(episode_timeout);
 namespace bis::tools {
 
 /// Seconds of a duration text: "60s", "500ms", "2m" or a bare number of
-/// seconds; throws std::invalid_argument naming `flag` otherwise.
+/// seconds, from 1 ms to 1e6 s (beyond, the deadline arithmetic would
+/// overflow); throws std::invalid_argument naming `flag` otherwise.
 inline double parse_duration(const std::string& text, const std::string& flag) {
   const char* begin = text.c_str();
   char* end = nullptr;
@@ -29,12 +30,14 @@ inline double parse_duration(const std::string& text, const std::string& flag) {
   if (unit.empty() || unit == "s") scale = 1;
   if (unit == "ms") scale = 1e-3;
   if (unit == "m" || unit == "min") scale = 60;
-  if (end == begin || scale == 0 || !std::isfinite(value) || value <= 0)
+  const double seconds = value * scale;
+  if (end == begin || scale == 0 || !std::isfinite(seconds) ||
+      !(seconds >= 1e-3) || seconds > 1e6)
     throw std::invalid_argument(flag +
-                                ": expected a duration > 0 such as 60s, "
-                                "500ms or 2m, got '" +
+                                ": expected a duration from 1ms to 1000000s "
+                                "such as 60s, 500ms or 2m, got '" +
                                 text + "'");
-  return value * scale;
+  return seconds;
 }
 
 /// The execution options from the flags: isolation is on when asked for,

@@ -11,6 +11,9 @@
 #include <sstream>
 
 #include "command.h"
+#include "execution.h"
+#include "flags.h"
+#include "loader/params.h"
 #include "loader/plugin_registry.h"
 #include "results/provenance.h"
 #include "run/worker_pool.h"
@@ -19,6 +22,7 @@ DECLARE_string(plugins);
 DECLARE_string(python);
 DECLARE_string(urdf);
 DECLARE_string(package_path);
+DECLARE_string(episode_timeout);
 
 namespace bis::tools {
 namespace {
@@ -34,15 +38,6 @@ void print_overview() {
       "commands:\n");
   for (const auto& c : commands())
     std::printf("  %-12s %s\n", c.name, c.summary);
-}
-
-bool flag_belongs(const gflags::CommandLineFlagInfo& flag,
-                  const Command& command) {
-  const std::string file = flag.filename;
-  if (file.find(command.source) != std::string::npos) return true;
-  if (file.find("tools/common_flags.cc") == std::string::npos) return false;
-  const std::string list = std::string(",") + command.shared_flags + ",";
-  return list.find("," + flag.name + ",") != std::string::npos;
 }
 
 void print_help(const Command& command) {
@@ -141,10 +136,18 @@ void set_library_config_from_flags() {
       !FLAGS_package_path.empty()
           ? FLAGS_package_path
           : (env_packages != nullptr ? env_packages : "");
+  // The Python bridge bounds its imports by the episodes' time limit
+  // (python/bridge/bridge.cc reads this key); --episode_timeout has been
+  // range-checked by now.
+  const std::string import_timeout =
+      FLAGS_python.empty() ? ""
+                           : bis::host::format_number(parse_duration(
+                                 FLAGS_episode_timeout, "--episode_timeout"));
   bis::host::set_library_config(
       {{BIS_CONFIG_URDF, absolute_list(urdf, ',')},
        {BIS_CONFIG_PYTHON, FLAGS_python},
-       {BIS_CONFIG_PACKAGE_PATH, absolute_list(packages, ':')}});
+       {BIS_CONFIG_PACKAGE_PATH, absolute_list(packages, ':')},
+       {"python_import_timeout", import_timeout}});
 }
 
 }  // namespace bis::tools
@@ -152,13 +155,19 @@ void set_library_config_from_flags() {
 int main(int argc, char** argv) {
   using namespace bis::tools;
   // The hidden worker mode of isolated runs (run/worker_pool.h):
-  // `bis __episode_worker --plugins=LIST`, tasks on fd 3, episodes on fd 4.
-  // `bis __episode_worker --plugins=LIST [--library_config=KEY=VALUE...]`.
-  if (argc >= 3 && !std::strcmp(argv[1], bis::host::kWorkerArgument) &&
-      !std::strncmp(argv[2], "--plugins=", 10)) {
+  // `bis __episode_worker --plugins=LIST --host_pid=PID
+  // [--library_config=KEY=VALUE...]`, tasks on fd 3, episodes on fd 4.
+  const size_t host_prefix = std::strlen(bis::host::kWorkerParentArgument);
+  if (argc >= 4 && !std::strcmp(argv[1], bis::host::kWorkerArgument) &&
+      !std::strncmp(argv[2], "--plugins=", 10) &&
+      !std::strncmp(argv[3], bis::host::kWorkerParentArgument, host_prefix)) {
+    char* end = nullptr;
+    const long host_pid = std::strtol(argv[3] + host_prefix, &end, 10);
+    if (end == argv[3] + host_prefix || *end != '\0' || host_pid <= 0)
+      return kExitUsage;
     bis::host::LibraryConfig config;
     const size_t prefix = std::strlen(bis::host::kWorkerConfigArgument);
-    for (int i = 3; i < argc; ++i) {
+    for (int i = 4; i < argc; ++i) {
       const std::string a = argv[i];
       const size_t eq = a.find('=', prefix);
       if (a.compare(0, prefix, bis::host::kWorkerConfigArgument) != 0 ||
@@ -166,9 +175,9 @@ int main(int argc, char** argv) {
         return kExitUsage;
       config.emplace_back(a.substr(prefix, eq - prefix), a.substr(eq + 1));
     }
-    return bis::host::worker_main(argv[2] + 10, config,
-                                  bis::host::kWorkerTaskFd,
-                                  bis::host::kWorkerEpisodeFd);
+    return bis::host::worker_main(
+        argv[2] + 10, config, bis::host::kWorkerTaskFd,
+        bis::host::kWorkerEpisodeFd, static_cast<pid_t>(host_pid));
   }
   for (int i = 0; i < argc; ++i) {
     if (i) g_command_line += " ";
@@ -206,34 +215,12 @@ int main(int argc, char** argv) {
     for (auto& v : take_repeated_flag(&rest, name))
       repeated.push_back("--" + std::string(name) + "=" + v);
   }
-  // Unknown flags get a clear line and exit code 2 (gflags would exit 1).
-  for (const auto& a : rest) {
-    if (a.rfind("--", 0) != 0 || a == "--") continue;
-    std::string name = a.substr(2, a.find('=') - 2);
-    gflags::CommandLineFlagInfo info;
-    const bool known =
-        gflags::GetCommandLineFlagInfo(name.c_str(), &info) ||
-        (name.rfind("no", 0) == 0 &&
-         gflags::GetCommandLineFlagInfo(name.substr(2).c_str(), &info));
-    if (!known || !flag_belongs(info, *command)) {
-      std::fprintf(stderr, "bis %s: unknown flag --%s (see bis %s --help)\n",
-                   command->name, name.c_str(), command->name);
-      return kExitUsage;
-    }
-  }
-  std::vector<char*> gargv;
-  std::string prog = std::string("bis ") + command->name;
-  gargv.push_back(prog.data());
-  for (auto& a : rest) gargv.push_back(a.data());
-  int gargc = static_cast<int>(gargv.size());
-  char** gptr = gargv.data();
+  std::vector<std::string> positional;
   gflags::SetUsageMessage(command->usage);
-  gflags::AllowCommandLineReparsing();
-  gflags::ParseCommandLineNonHelpFlags(&gargc, &gptr, true);
+  if (!parse_command_flags(*command, rest, &positional)) return kExitUsage;
   if (!FLAGS_python.empty() && !use_python_bridge(command->name))
     return kExitUsage;
   set_library_config_from_flags();
-  std::vector<std::string> positional(gptr + 1, gptr + gargc);
   positional.insert(positional.end(), repeated.begin(), repeated.end());
   return command->run(positional);
 }

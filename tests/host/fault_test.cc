@@ -201,8 +201,8 @@ TEST(Faults, BadTimeoutIsRejected) {
               "/scenarios/smoke.experiment --out=" + dir + "/x.binpb");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.output,
-            "bis sweep: --episode_timeout: expected a duration > 0 such as "
-            "60s, 500ms or 2m, got 'soon'\n");
+            "bis sweep: --episode_timeout: expected a duration from 1ms to "
+            "1000000s such as 60s, 500ms or 2m, got 'soon'\n");
 }
 
 }  // namespace

@@ -4,9 +4,11 @@
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -118,14 +120,16 @@ void spawn(Worker* w, const ExecuteOptions& options, const std::string& plan) {
   posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);
   const std::string binary = options.worker_binary.string();
   const std::string plugins = "--plugins=" + options.plugins;
+  const std::string host =
+      kWorkerParentArgument + std::to_string(static_cast<long>(::getpid()));
   // The libraries' configuration (ABI 1.2) travels as arguments, so a
   // worker lists the same plugins as its parent.
   std::vector<std::string> config;
   for (const auto& [key, value] : library_config())
     config.push_back(std::string(kWorkerConfigArgument) + key + "=" + value);
-  std::vector<char*> argv = {const_cast<char*>(binary.c_str()),
-                             const_cast<char*>(kWorkerArgument),
-                             const_cast<char*>(plugins.c_str())};
+  std::vector<char*> argv = {
+      const_cast<char*>(binary.c_str()), const_cast<char*>(kWorkerArgument),
+      const_cast<char*>(plugins.c_str()), const_cast<char*>(host.c_str())};
   for (std::string& c : config) argv.push_back(c.data());
   argv.push_back(nullptr);
   pid_t pid = -1;
@@ -225,8 +229,11 @@ void run_isolated(const RunPlan& plan, const std::vector<size_t>& todo,
                   const ExecuteOptions& options,
                   const std::function<void(size_t, bis::v1::Episode)>& finish) {
   const std::string plan_bytes = plan_message(plan);
-  const auto limit = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(options.episode_timeout));
+  // Clamped so that a huge limit cannot overflow the clock's nanoseconds
+  // (1e10 s would wrap to about a second); a year is as good as forever.
+  const auto limit =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+          std::clamp(options.episode_timeout, 0.0, 365 * 86400.0)));
   // A dead worker's pipe must give EPIPE, not kill the host.
   struct sigaction ignore {
   }, old{};
@@ -329,7 +336,16 @@ void run_isolated(const RunPlan& plan, const std::vector<size_t>& todo,
 }
 
 int worker_main(const std::string& plugins, const LibraryConfig& config,
-                int in_fd, int out_fd) {
+                int in_fd, int out_fd, pid_t host_pid) {
+  // A worker must not outlive its host (killed with SIGKILL, it could not
+  // stop its workers, which would go on running a looping plugin). The
+  // death signal is set here, after exec, as posix_spawn offers no hook in
+  // the child; the host may have died before it was set, which the parent
+  // check below catches (the worker was reparented by then). The host spawns
+  // and reaps its workers from the one thread that runs run_isolated, so
+  // the signal, which follows the spawning thread, fires only with the host.
+  if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != host_pid)
+    return 3;
   try {
     set_library_config(config);
     const PluginRegistry registry = load_plugins(plugins);

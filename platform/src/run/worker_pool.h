@@ -9,6 +9,8 @@
 #ifndef BIS_HOST_RUN_WORKER_POOL_H_
 #define BIS_HOST_RUN_WORKER_POOL_H_
 
+#include <sys/types.h>
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -19,6 +21,9 @@ namespace bis::host {
 
 /// The argument that starts the `bis` binary as an episode worker.
 inline constexpr const char* kWorkerArgument = "__episode_worker";
+/// Prefix of the worker's argument naming its host's process id: the worker
+/// ends when that process does (see worker_main).
+inline constexpr const char* kWorkerParentArgument = "--host_pid=";
 /// Prefix of a worker's argument key=value: one key of the libraries'
 /// configuration (loader/plugin_registry.h).
 inline constexpr const char* kWorkerConfigArgument = "--library_config=";
@@ -37,9 +42,11 @@ void run_isolated(const RunPlan& plan, const std::vector<size_t>& todo,
 
 /// The worker's side: reads the plan and tasks from `in_fd`, writes
 /// episodes to `out_fd`, returns the process exit code (0 at end of input).
-/// `plugins` is the --plugins list the parent loaded.
+/// `plugins` is the --plugins list the parent loaded. The worker is killed
+/// when `host_pid` (its parent at spawn time) ends, even by SIGKILL, so no
+/// worker outlives its host; it exits at once if the host is already gone.
 int worker_main(const std::string& plugins, const LibraryConfig& config,
-                int in_fd, int out_fd);
+                int in_fd, int out_fd, pid_t host_pid);
 
 /// "SIGSEGV" for 11, and so on ("signal N" for unknown numbers).
 std::string signal_name(int signal);
