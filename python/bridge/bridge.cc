@@ -16,9 +16,13 @@
 #include <dlfcn.h>
 #include <pybind11/embed.h>
 #include <pybind11/numpy.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -26,6 +30,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "bis/library.hpp"
@@ -40,6 +45,7 @@ constexpr int kMaxClasses = 64;
 
 struct PyClass {
   std::string spec, name, version, summary;
+  std::string who;  // "Python controller 'name' (spec)", for the exit guards
   std::deque<std::string> text;  // storage behind the declarations' char*
   std::vector<bis_param_decl> decls;
   py::object cls;
@@ -152,11 +158,139 @@ void read_output(const py::handle& r, bis::ControlOutput& out) {
   }
 }
 
+// What Python is running for the bridge: "controller 'name'" or
+// "--python: 'spec' (importing)", else null. Set with the GIL held, so it
+// names whoever runs Python; read by the exit guards below.
+std::atomic<const char*> g_running{nullptr};
+
+// Sets g_running for a scope (with the GIL held).
+class Running {
+ public:
+  explicit Running(const char* what) : saved_(g_running.exchange(what)) {}
+  ~Running() { g_running.store(saved_); }
+  Running(const Running&) = delete;
+  Running& operator=(const Running&) = delete;
+
+ private:
+  const char* saved_;
+};
+
+// Ends the process with exit code 2, after one line saying why.
+[[noreturn]] void stop(const std::string& line) {
+  std::fflush(stdout);
+  std::fprintf(stderr, "bis: %s\n", line.c_str());
+  std::fflush(stderr);
+  ::_exit(2);
+}
+
+// A Python class that ends the process (os._exit, or exit() from C) would
+// end bis with that code and no word, losing the run; inside a worker
+// process it would be reported as the worker's exit. The bridge cannot
+// contain it without isolation, so it names the class and exits with 2
+// instead. os._exit (posix._exit) cannot be caught in Python and runs no
+// atexit handlers: the interpreter's function is replaced by this one.
+// exit() from C code (ctypes, an extension) runs std::atexit handlers:
+// exit_guard names the class when it happens during one of its calls. An
+// exit by a signal (os.kill) is not seen here; isolation reports it.
+void refused_exit(py::object code) {
+  const char* what = g_running.load();
+  stop(std::string(what != nullptr ? what : "a Python controller") +
+       " called os._exit(" + py::repr(code).cast<std::string>() +
+       "): a controller may not end the bis process");
+}
+void exit_guard() {
+  const char* what = g_running.load();
+  if (what != nullptr)
+    stop(std::string(what) +
+         " ended the process (exit from C code): a controller may not end "
+         "the bis process");
+}
+
+// Installs the exit guards, in an interpreter the bridge started (never in
+// a Python program's own interpreter, which loads libraries through the bis
+// module).
+void guard_exits() {
+  const py::cpp_function f(&refused_exit, py::name("_exit"), py::arg("status"));
+  py::module_::import("os").attr("_exit") = f;
+  py::module_::import("posix").attr("_exit") = f;
+  std::atexit(&exit_guard);
+}
+
+// Bounds each import by the configured time limit: an import that never
+// returns (an endless loop at module level) would hang bis. Python cannot
+// be interrupted reliably from another thread (a loop in C code, or one
+// catching every exception), so the watchdog names the class and ends the
+// process with exit code 2.
+class ImportWatchdog {
+ public:
+  explicit ImportWatchdog(double seconds) : seconds_(seconds) {
+    thread_ = std::thread([this] { watch(); });
+  }
+  ~ImportWatchdog() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      finished_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  ImportWatchdog(const ImportWatchdog&) = delete;
+  ImportWatchdog& operator=(const ImportWatchdog&) = delete;
+
+  // Starts the clock for `spec`.
+  void start(const std::string& spec) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    spec_ = spec;
+    deadline_ = std::chrono::steady_clock::now() +
+                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                    std::chrono::duration<double>(seconds_));
+    wake_.notify_all();
+  }
+
+ private:
+  void watch() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!finished_) {
+      if (spec_.empty()) {
+        wake_.wait(lock);
+      } else if (wake_.wait_until(lock, deadline_) == std::cv_status::timeout &&
+                 !finished_ && std::chrono::steady_clock::now() >= deadline_) {
+        char limit[32];
+        std::snprintf(limit, sizeof(limit), "%g", seconds_);
+        stop("--python: importing '" + spec_ +
+             "' did not finish within the time limit of " + limit +
+             " s (--episode_timeout)");
+      }
+    }
+  }
+
+  double seconds_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool finished_ = false;
+  std::string spec_;
+  std::chrono::steady_clock::time_point deadline_;
+  std::thread thread_;
+};
+
+// The import time limit the host configured (bis sets it from
+// --episode_timeout: tools/main.cc), 60 s when none.
+double import_timeout(const bis::LibraryConfig& config) {
+  const std::string text = config.value("python_import_timeout");
+  char* end = nullptr;
+  const double seconds = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(seconds > 0) || seconds > 1e6)
+    return 60;
+  return seconds;
+}
+
 // Runs f with the GIL, Python's errors turned into bis::Error (the SDK's
-// adapter reports them across the ABI).
+// adapter reports them across the ABI). `who` names the class for the exit
+// guards.
 template <class F>
-void with_gil(F&& f) {
+void with_gil(const char* who, F&& f) {
   py::gil_scoped_acquire gil;
+  const Running running(who);
   try {
     f();
   } catch (py::error_already_set& e) {
@@ -170,8 +304,9 @@ void with_gil(F&& f) {
 // One instance of a Python class, as an SDK controller made from its class.
 class PythonController {
  public:
-  PythonController(const PyClass& c, const bis::Params& params) {
-    with_gil([&] {
+  PythonController(const PyClass& c, const bis::Params& params)
+      : who_(c.who.c_str()) {
+    with_gil(who_, [&] {
       py::dict kwargs;
       for (const auto& d : c.decls)
         kwargs[py::str(d.name)] = params.real(d.name);
@@ -189,7 +324,7 @@ class PythonController {
   PythonController& operator=(const PythonController&) = delete;
 
   void compute_control(const bis::ControlInput& in, bis::ControlOutput& out) {
-    with_gil([&] {
+    with_gil(who_, [&] {
       fill_input(in, input_);
       const py::object r = controller_.attr("compute_control")(input_);
       read_output(r, out);
@@ -197,6 +332,7 @@ class PythonController {
   }
 
  private:
+  const char* who_;  // PyClass::who
   py::object controller_;
   py::object input_;  // a types.SimpleNamespace refilled every frame
 };
@@ -234,6 +370,7 @@ PyClass import_class(const std::string& spec) {
   c.spec = spec;
   c.cls = py::module_::import(module.c_str()).attr(cls_name.c_str());
   c.name = text_of(c.cls.attr("name"));
+  c.who = "Python controller '" + c.name + "' (" + spec + ")";
   c.version =
       py::hasattr(c.cls, "version") ? text_of(c.cls.attr("version")) : "0.0.0";
   c.summary = py::hasattr(c.cls, "summary")
@@ -305,13 +442,28 @@ std::unique_ptr<bis::LibraryBuilder> make_library(
   make_python_global();
   if (!Py_IsInitialized()) {
     py::initialize_interpreter();
+    guard_exits();
     // The host calls from its own threads: each call takes the GIL.
     (void)PyEval_SaveThread();
   }
   auto lib = std::make_unique<bis::LibraryBuilder>();
   py::gil_scoped_acquire gil;
+  // The function-local statics that import modules (the namespace type,
+  // pybind11's NumPy API) are made here, by one thread: first made inside
+  // a controller's call, a static's guard would be held across an import
+  // that releases the GIL while another thread holding the GIL waits on
+  // the guard (a deadlock of --noisolate --jobs=2 with a class that does
+  // not import NumPy itself).
+  (void)namespace_type();
+  const double zero = 0;
+  (void)py::array_t<double, py::array::c_style | py::array::forcecast>(
+      vec(&zero, 1));
+  ImportWatchdog watchdog(import_timeout(config));
   try {
     for (const auto& s : specs) {
+      watchdog.start(s);
+      const std::string who = "--python: '" + s + "' (importing)";
+      const Running running(who.c_str());
       // Never destroyed: Python objects must not be released at exit,
       // without the GIL and possibly after the interpreter.
       const PyClass& c = *new PyClass(import_class(s));
