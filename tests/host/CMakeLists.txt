@@ -78,6 +78,12 @@ endif()
 foreach(t fault journal malformed_input trust)
   bis_add_host_test(host_${t}_test SOURCES ${t}_test.cc LABELS reliability)
 endforeach()
+# Processes and the command line: workers die with their host, Python
+# imports and exits are bounded, flags and numbers are checked.
+bis_add_host_test(host_process_test SOURCES process_test.cc LABELS reliability)
+if(TARGET bis_python_bridge)
+  add_dependencies(host_process_test bis_python_bridge)
+endif()
 # The report and replay pages in headless Chromium (screenshots land in
 # tests/screenshots of the build folder).
 bis_add_host_test(host_report_test SOURCES report_test.cc)
