@@ -20,7 +20,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -158,16 +157,17 @@ void read_output(const py::handle& r, bis::ControlOutput& out) {
   }
 }
 
-// What Python is running for the bridge: "controller 'name'" or
-// "--python: 'spec' (importing)", else null. Set with the GIL held, so it
-// names whoever runs Python; read by the exit guards below.
-std::atomic<const char*> g_running{nullptr};
+// What Python is running for the bridge on this thread: "Python controller
+// 'name' (spec)" or "--python: 'spec' (importing)", else null. Per thread:
+// the interpreter passes the GIL between threads in the middle of calls.
+// Read by the exit guards below, which run on the thread that exits.
+thread_local const char* g_running = nullptr;
 
-// Sets g_running for a scope (with the GIL held).
+// Sets g_running for a scope.
 class Running {
  public:
-  explicit Running(const char* what) : saved_(g_running.exchange(what)) {}
-  ~Running() { g_running.store(saved_); }
+  explicit Running(const char* what) : saved_(g_running) { g_running = what; }
+  ~Running() { g_running = saved_; }
   Running(const Running&) = delete;
   Running& operator=(const Running&) = delete;
 
@@ -193,13 +193,13 @@ class Running {
 // exit_guard names the class when it happens during one of its calls. An
 // exit by a signal (os.kill) is not seen here; isolation reports it.
 void refused_exit(py::object code) {
-  const char* what = g_running.load();
+  const char* what = g_running;
   stop(std::string(what != nullptr ? what : "a Python controller") +
        " called os._exit(" + py::repr(code).cast<std::string>() +
        "): a controller may not end the bis process");
 }
 void exit_guard() {
-  const char* what = g_running.load();
+  const char* what = g_running;
   if (what != nullptr)
     stop(std::string(what) +
          " ended the process (exit from C code): a controller may not end "

@@ -157,6 +157,23 @@ TEST(Processes, PythonExitOutsideIsolationNamesTheController) {
                           "end the bis process\n"),
             std::string::npos)
       << r.output;
+  // exit() from C code (here through ctypes) during a call.
+  const std::string c_exit = python_file(
+      dir, "cexit.py",
+      "import ctypes\n\n\nclass CExit:\n    name = \"cexit\"\n"
+      "    params = {}\n\n    def __init__(self, params):\n        pass\n\n"
+      "    def compute_control(self, input):\n"
+      "        ctypes.CDLL(None).exit(0)\n");
+  r = run_command("timeout 30 " + std::string(BIS_BINARY) +
+                  " run --python=" + c_exit +
+                  ":CExit --controller=cexit --robot=ball2d --noisolate "
+                  "--jobs=1 --out=" +
+                  dir + "/c.binpb");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("bis: Python controller 'cexit' (" + c_exit +
+                          ":CExit) ended the process (exit from C code)"),
+            std::string::npos)
+      << r.output;
   // At import, too.
   const std::string early =
       python_file(dir, "early.py", "import os\nos._exit(0)\n");
