@@ -50,10 +50,11 @@ DEFINE_string(tracks, "table1,paper",
               "interactive, efficiency, arms, paper_bis), or 'all' for "
               "table1, paper, crowd, interactive, efficiency and arms. Each "
               "track's result is cached in --results like the headline ones");
-DEFINE_int32(resamples, 2000, "Bootstrap resamples of the scenarios");
+DEFINE_int32(resamples, 2000,
+             "Bootstrap resamples of the scenarios (1 to 1000000)");
 DEFINE_int32(splits, 200,
              "Random half/half splits for the held-out (selection-corrected) "
-             "score");
+             "score (0 to 100000)");
 
 namespace bis::tools {
 namespace {

@@ -22,14 +22,15 @@ DEFINE_string(format, "",
               "export: csv|json)");
 DEFINE_string(out, "", "Output file or folder");
 DEFINE_bool(force, false, "Replace an existing output");
-DEFINE_int32(jobs, 0, "Worker threads (0: one per core)");
+DEFINE_int32(jobs, 0, "Worker threads, 0 to 256 (0: one per core)");
 DEFINE_bool(isolate, false,
             "Run each episode in a worker process, so a plugin that crashes "
             "or hangs fails only its episode (CRASHED or TIMEOUT); default: "
             "on when --plugins names libraries");
 DEFINE_string(episode_timeout, "60s",
               "Wall-clock limit per episode with --isolate (e.g. 60s, 500ms, "
-              "2m); an episode over it is killed and stored as TIMEOUT");
+              "2m; 1ms to 1000000s); an episode over it is killed and stored "
+              "as TIMEOUT. It also bounds each --python import");
 DEFINE_string(experiment, "",
               "Experiment file (text format; leaderboard: comma-separated, "
               "one track each, default the bundled table1 and paper "

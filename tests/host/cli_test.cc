@@ -86,7 +86,8 @@ TEST(Cli, UnknownFlagAndCommand) {
   auto r = run_bis("run --controler=ssa");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(last_line(r.output),
-            "bis run: unknown flag --controler (see bis run --help)");
+            "bis run: unknown flag --controler (did you mean --controller?); "
+            "see bis run --help");
   r = run_bis("rn");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(last_line(r.output), "bis: unknown command 'rn' (see bis --help)");
