@@ -13,7 +13,7 @@
 #include "summary.h"
 
 DECLARE_string(plugins);
-DEFINE_uint32(count, 40, "Number of scenarios");
+DEFINE_uint32(count, 40, "Number of scenarios (1 to 100000)");
 DEFINE_double(seconds, 30, "Length of each scenario in seconds");
 DEFINE_double(fps, 20, "Frames per second");
 DEFINE_uint64(seed, 1, "Seed of the set (each scenario derives its own)");
@@ -52,6 +52,21 @@ int run_generate(const std::vector<std::string>& args) {
   if (FLAGS_count == 0 || !(FLAGS_seconds > 0) || !(FLAGS_fps > 0)) {
     std::fprintf(stderr,
                  "bis generate: --count, --seconds and --fps must be > 0\n");
+    return kExitUsage;
+  }
+  // Bounds that keep a typo from filling the disk or the memory (a set is
+  // generated whole before it is written).
+  if (FLAGS_count > 100000) {
+    std::fprintf(stderr,
+                 "bis generate: --count: expected 1 to 100000, got %u\n",
+                 FLAGS_count);
+    return kExitUsage;
+  }
+  if (!(FLAGS_seconds * FLAGS_fps <= 100000)) {
+    std::fprintf(stderr,
+                 "bis generate: --seconds, --fps: expected at most 100000 "
+                 "frames per scenario (seconds x fps), got %g\n",
+                 FLAGS_seconds * FLAGS_fps);
     return kExitUsage;
   }
   if (FLAGS_humans < 0 || FLAGS_obstacles < 0) {

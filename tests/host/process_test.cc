@@ -233,6 +233,12 @@ TEST(CommandLine, NumbersOutOfRangeAreUsageErrors) {
           dir + " --experiment=" + kSmoke,
       "bis leaderboard: --splits: expected 0 to 100000, got "
       "2000000000");
+  expect_usage_error("generate --count=4000000000 --out=" + dir + "/set",
+                     "bis generate: --count: expected 1 to 100000, got "
+                     "4000000000");
+  expect_usage_error("generate --count=1 --seconds=1e9 --out=" + dir + "/set",
+                     "bis generate: --seconds, --fps: expected at most 100000 "
+                     "frames per scenario (seconds x fps), got 2e+10");
   ASSERT_EQ(run_bis("run --robot=ball2d --out=" + dir + "/one.binpb").exit_code,
             0);
   expect_usage_error(
