@@ -8,6 +8,7 @@ add_library(bis_fuzz_host STATIC
   ${src}/experiment/experiment_plan.cc
   ${src}/geometry/closest_points.cc
   ${src}/io/proto_io.cc
+  ${src}/io/safe_file.cc
   ${src}/loader/content_hash.cc
   ${src}/loader/instances.cc
   ${src}/loader/nearest_name.cc

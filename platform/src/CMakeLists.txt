@@ -36,6 +36,7 @@ add_library(bis_host STATIC
   geometry/closest_points.cc
   io/json.cc
   io/proto_io.cc
+  io/safe_file.cc
   loader/content_hash.cc
   loader/instances.cc
   loader/nearest_name.cc

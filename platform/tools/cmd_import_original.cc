@@ -5,7 +5,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "command.h"
@@ -21,11 +20,7 @@ namespace bis::tools {
 namespace {
 
 std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw host::FileError(path.string() + ": cannot open for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return host::read_file_bounded(path, host::kMaxInputBytes);
 }
 
 // The README of the converted set. It holds no date and no input folder, so

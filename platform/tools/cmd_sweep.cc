@@ -72,13 +72,17 @@ void open_journal(const JournalRequest& journaling,
                   std::optional<host::Journal>* journal) {
   if (journaling.path.empty()) return;
   std::error_code ec;
-  if (journaling.resume && std::filesystem::exists(journaling.path, ec)) {
+  // A link counts as there (and resume refuses it): it is never followed.
+  if (journaling.resume &&
+      std::filesystem::exists(
+          std::filesystem::symlink_status(journaling.path, ec))) {
     journal->emplace(host::Journal::resume(journaling.path, fingerprint, total,
                                            &exec->finished));
     std::fprintf(stderr, "resuming from %s: %zu episodes done\n",
                  journaling.path.c_str(), exec->finished.size());
   } else {
-    journal->emplace(host::Journal::create(journaling.path, fingerprint));
+    journal->emplace(
+        host::Journal::create(journaling.path, fingerprint, FLAGS_force));
   }
   exec->on_episode = [&j = **journal](size_t k, const bis::v1::Episode& e) {
     j.append(k, e);
@@ -147,13 +151,16 @@ std::string not_ok_summary(const bis::v1::ResultFile& result) {
 
 // Refuses to replace a result or an interrupted sweep's journal unasked.
 JournalRequest check_outputs() {
-  std::error_code ec;
-  if (!FLAGS_force && std::filesystem::exists(FLAGS_out, ec))
+  // Links (dangling ones too) count as existing files: none is followed.
+  const auto there = [](const std::filesystem::path& p) {
+    std::error_code ec;
+    return std::filesystem::exists(std::filesystem::symlink_status(p, ec));
+  };
+  if (!FLAGS_force && there(FLAGS_out))
     throw host::FileError(FLAGS_out +
                           ": already exists (pass --force to replace it)");
   JournalRequest journaling{host::Journal::path_for(FLAGS_out), FLAGS_resume};
-  if (!FLAGS_resume && !FLAGS_force &&
-      std::filesystem::exists(journaling.path, ec))
+  if (!FLAGS_resume && !FLAGS_force && there(journaling.path))
     throw host::FileError(journaling.path.string() +
                           ": journal of an interrupted sweep (pass --resume "
                           "to finish it, or --force to start over)");
@@ -169,7 +176,7 @@ void finish_sweep(const bis::v1::ResultFile& result,
                                                  result.shard().count()}) +
                                ")"
                          : std::string("result");
-  host::write_proto(FLAGS_out, result, FLAGS_force);
+  host::write_result(FLAGS_out, result, FLAGS_force);
   std::error_code ec;
   std::filesystem::remove(journaling.path, ec);
   if (!FLAGS_quiet && !result.has_shard()) print_summary(result, stdout);

@@ -56,7 +56,7 @@ TEST(Journal, ResumeKeepsIntactRecordsAndDropsATornTail) {
   const std::string dir = scratch_dir("journal_unit");
   const std::string path = dir + "/out.binpb.journal";
   {
-    Journal j = Journal::create(path, "sha1:abc");
+    Journal j = Journal::create(path, "sha1:abc", true);
     j.append(0, episode("a", 1));
     j.append(5, episode("b", 2));
     j.append(2, episode("c", 3));
@@ -194,7 +194,7 @@ TEST(Journal, KillNineThenResumeGivesTheUninterruptedResult) {
 TEST(Journal, ResumeRefusesAJournalOfOtherInputs) {
   const std::string dir = scratch_dir("journal_other");
   const std::string out = dir + "/x.binpb";
-  { Journal j = Journal::create(out + ".journal", "sha1:0000"); }
+  { Journal j = Journal::create(out + ".journal", "sha1:0000", true); }
   const auto r =
       run_bis("sweep --quiet --resume --experiment=" + kSmokeExperiment +
               " --out=" + out);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <numeric>
 #include <sstream>
 
@@ -77,8 +76,7 @@ double spearman(const std::vector<double>& x, const std::vector<double>& y) {
 
 std::vector<ReferenceRow> read_reference_csv(
     const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw FileError(path.string() + ": cannot be read");
+  std::istringstream in(read_file_bounded(path, kMaxInputBytes));
   const std::string file = path.string();
   std::string line;
   if (!std::getline(in, line)) throw FileError(file + ": expected a header");

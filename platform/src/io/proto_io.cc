@@ -1,18 +1,12 @@
 #include "io/proto_io.h"
 
-#include <fcntl.h>
 #include <google/protobuf/io/coded_stream.h>
 #include <google/protobuf/io/tokenizer.h>
 #include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 #include <google/protobuf/text_format.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 namespace bis::host {
 namespace {
@@ -84,14 +78,6 @@ std::string field_before(const std::string& text, int line, int column) {
   return last;
 }
 
-std::string read_all(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path.string() + ": cannot open for reading");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
-}
-
 }  // namespace
 
 bool is_binary_path(const std::filesystem::path& path) {
@@ -100,16 +86,10 @@ bool is_binary_path(const std::filesystem::path& path) {
 }
 
 void read_proto(const std::filesystem::path& path,
-                google::protobuf::Message* message) {
-  // Anything that can be read is read (a pipe or /dev/null too): only a
-  // missing path or a folder is refused here.
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status))
-    throw FileError(path.string() + ": no such file");
-  if (std::filesystem::is_directory(status))
-    throw FileError(path.string() + ": is a folder, expected a file");
-  const std::string data = read_all(path);
+                google::protobuf::Message* message, size_t max_bytes) {
+  // Anything that can be read is read (a pipe or /dev/null too), up to a
+  // bound: a missing path, a folder and a file too large are refused.
+  const std::string data = read_file_bounded(path, max_bytes);
   message->Clear();
   if (is_binary_path(path)) {
     google::protobuf::io::ArrayInputStream raw(data.data(),
@@ -156,40 +136,7 @@ std::string serialize_deterministic(const google::protobuf::Message& message) {
 
 void write_text_file(const std::filesystem::path& path, const std::string& text,
                      bool overwrite) {
-  std::error_code ec;
-  if (!overwrite && std::filesystem::exists(path, ec))
-    throw FileError(path.string() +
-                    ": already exists (pass --force to replace it)");
-  const auto dir =
-      path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  std::filesystem::create_directories(dir, ec);
-  const std::filesystem::path tmp =
-      dir /
-      ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()));
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0)
-    throw FileError(path.string() + ": cannot write: " + std::strerror(errno));
-  size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw FileError(path.string() + ": cannot write: " + why);
-    }
-    done += static_cast<size_t>(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    ::unlink(tmp.c_str());
-    throw FileError(path.string() + ": cannot flush to disk");
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    throw FileError(path.string() + ": cannot rename into place: " + why);
-  }
+  write_file_atomic(path, text, overwrite);
 }
 
 void write_proto(const std::filesystem::path& path,

@@ -6,35 +6,32 @@
 #include <google/protobuf/message.h>
 
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 
-namespace bis::host {
+#include "io/safe_file.h"
 
-/// A file that cannot be read, parsed or written; what() is one line naming
-/// the file (and line:column and field for text-format errors).
-class FileError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace bis::host {
 
 /// True for the binary extensions (.binpb, .pb); text is .txtpb, .textproto,
 /// .pbtxt, .experiment and anything else.
 bool is_binary_path(const std::filesystem::path& path);
 
 /// Parses `path` into `message` (cleared first), by its extension; a text
-/// file that fails to parse as text is reported with file:line:column.
+/// file that fails to parse as text is reported with file:line:column. A
+/// file larger than `max_bytes` is refused unread (read_file_bounded).
 void read_proto(const std::filesystem::path& path,
-                google::protobuf::Message* message);
+                google::protobuf::Message* message,
+                size_t max_bytes = kMaxInputBytes);
 
 /// Parses text-format `text` into `message` (cleared first); an error is
 /// reported as "<name>:line:column: message".
 void parse_text_proto(const std::string& text, const std::string& name,
                       google::protobuf::Message* message);
 
-/// Writes `message` to `path` atomically: a temporary file in the same folder
-/// is written, flushed to disk and renamed, so a reader never sees half a
-/// file. Refuses to replace an existing file unless `overwrite`.
+/// Writes `message` to `path` atomically (write_file_atomic): a temporary
+/// file in the same folder is written, flushed to disk and renamed, so a
+/// reader never sees half a file. Refuses to replace an existing file unless
+/// `overwrite`.
 void write_proto(const std::filesystem::path& path,
                  const google::protobuf::Message& message, bool overwrite);
 

@@ -1,17 +1,14 @@
 #include "run/journal.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <boost/crc.hpp>
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 
 #include "io/little_endian.h"
 #include "io/proto_io.h"
+#include "io/safe_file.h"
 
 namespace bis::host {
 namespace {
@@ -32,16 +29,6 @@ void write_all(int fd, const std::string& data,
                       ": cannot write: " + std::strerror(errno));
     }
     done += static_cast<size_t>(n);
-  }
-}
-
-void sync_dir(const std::filesystem::path& path) {
-  const auto dir =
-      path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
   }
 }
 
@@ -77,32 +64,24 @@ Journal::~Journal() {
 }
 
 Journal Journal::create(const std::filesystem::path& path,
-                        const std::string& fingerprint) {
-  const int fd =
-      ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0)
-    throw FileError(path.string() + ": cannot write: " + std::strerror(errno));
-  Journal j(path, fd);
+                        const std::string& fingerprint, bool replace) {
+  Journal j(path, create_new_file(path, replace));
   std::string header(kMagic, kMagicSize);
   put_u32(&header, static_cast<uint32_t>(fingerprint.size()));
   header += fingerprint;
-  write_all(fd, header, path);
+  write_all(j.fd_, header, path);
   j.sync();
-  sync_dir(path);
+  sync_parent_dir(path);
   return j;
 }
 
 Journal Journal::resume(
     const std::filesystem::path& path, const std::string& fingerprint,
     size_t total, std::unordered_map<size_t, bis::v1::Episode>* episodes) {
-  std::string data;
-  {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw FileError(path.string() + ": cannot open for reading");
-    std::ostringstream buf;
-    buf << in.rdbuf();
-    data = buf.str();
-  }
+  // One descriptor, opened without following a link, for the reading and
+  // the appending, so both are of the same file.
+  Journal j(path, open_existing_file(path));
+  const std::string data = read_fd_bounded(j.fd_, path, kMaxResultBytes);
   if (data.size() < kMagicSize + 4 || data.compare(0, kMagicSize, kMagic) != 0)
     throw FileError(path.string() +
                     ": not a bis sweep journal (remove it, or pass --force "
@@ -130,18 +109,12 @@ Journal Journal::resume(
     (*episodes)[index] = std::move(e);
     pos += 8 + size;
   }
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
-  if (fd < 0)
-    throw FileError(path.string() + ": cannot write: " + std::strerror(errno));
   // Drops a record torn by the interruption; appends continue after the
   // last intact one.
-  if (::ftruncate(fd, static_cast<off_t>(pos)) != 0 ||
-      ::lseek(fd, 0, SEEK_END) < 0) {
-    ::close(fd);
+  if (::ftruncate(j.fd_, static_cast<off_t>(pos)) != 0 ||
+      ::lseek(j.fd_, 0, SEEK_END) < 0)
     throw FileError(path.string() +
                     ": cannot truncate: " + std::strerror(errno));
-  }
-  Journal j(path, fd);
   j.sync();
   return j;
 }
@@ -170,7 +143,7 @@ void Journal::remove() {
   fd_ = -1;
   std::error_code ec;
   std::filesystem::remove(path_, ec);
-  sync_dir(path_);
+  sync_parent_dir(path_);
 }
 
 }  // namespace bis::host

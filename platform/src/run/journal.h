@@ -23,14 +23,16 @@ class Journal {
   /// The journal next to an output: "<out>.journal".
   static std::filesystem::path path_for(const std::filesystem::path& out);
 
-  /// Starts a new journal at `path` (replacing any) for `fingerprint`.
+  /// Starts a new journal at `path` for `fingerprint`. It is created new
+  /// (O_EXCL|O_NOFOLLOW): an existing file or link there is refused, or, if
+  /// `replace`, removed first (a link itself, never what it points to).
   static Journal create(const std::filesystem::path& path,
-                        const std::string& fingerprint);
+                        const std::string& fingerprint, bool replace);
 
   /// Opens an existing journal to continue it: checks that it was written
   /// for `fingerprint` (throws FileError naming the file otherwise), fills
   /// `episodes` with its intact records whose index is below `total`, and
-  /// cuts off a torn tail.
+  /// cuts off a torn tail. A link at `path` is refused, not followed.
   static Journal resume(const std::filesystem::path& path,
                         const std::string& fingerprint, size_t total,
                         std::unordered_map<size_t, bis::v1::Episode>* episodes);
