@@ -35,7 +35,7 @@ int run_merge(const std::vector<std::string>& args) {
     }
     bis::v1::ResultFile merged = host::merge_shards(shards);
     merged.mutable_provenance()->set_command(command_line());
-    host::write_proto(FLAGS_out, merged, FLAGS_force);
+    host::write_result(FLAGS_out, merged, FLAGS_force);
     std::printf(
         "%d episodes of %d configurations from %zu shards; result "
         "written to %s\n",

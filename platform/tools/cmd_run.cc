@@ -11,6 +11,7 @@
 #include "loader/params.h"
 #include "loader/plugin_registry.h"
 #include "results/provenance.h"
+#include "results/result_format.h"
 #include "run/execute.h"
 #include "run_options.h"
 #include "summary.h"
@@ -98,7 +99,7 @@ int run_run(const std::vector<std::string>& raw_args) {
     host::fill_provenance(result.mutable_provenance(),
                           host::plugins_used(registry, result, plan.human),
                           jobs, command_line(), wall);
-    host::write_proto(FLAGS_out, result, FLAGS_force);
+    host::write_result(FLAGS_out, result, FLAGS_force);
     print_summary(result, stdout);
     std::printf("%zu episodes in %.2f s; result written to %s\n",
                 static_cast<size_t>(result.episodes_size()), wall,

@@ -8,6 +8,7 @@
 
 #include "host/result_fixture.hpp"
 #include "io/proto_io.h"
+#include "results/result_format.h"
 #include "support/command.hpp"
 
 namespace bis::host {
@@ -29,7 +30,7 @@ class DiffCli : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
   std::string write(const std::string& name, const bis::v1::ResultFile& r) {
     const fs::path path = dir_ / name;
-    write_proto(path, r, true);
+    write_result(path, r, true);
     return path.string();
   }
   fs::path dir_;

@@ -15,6 +15,7 @@
 #include "host/result_fixture.hpp"
 #include "io/json.h"
 #include "io/proto_io.h"
+#include "results/result_format.h"
 #include "support/command.hpp"
 #include "support/text.hpp"
 
@@ -147,7 +148,7 @@ TEST(ExportCli, StdoutOutAndForce) {
   fs::create_directories(dir);
   const auto result = bis::test::small_result();
   const fs::path in = dir / "r.binpb";
-  write_proto(in, result, true);
+  write_result(in, result, true);
 
   auto out = run_bis("export " + in.string());
   EXPECT_EQ(out.exit_code, 0) << out.output;

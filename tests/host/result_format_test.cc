@@ -66,8 +66,8 @@ TEST(ResultFormat, NewerAndUnversionedFilesAreRefusedWithOneLine) {
     FAIL() << "a newer format was read";
   } catch (const FileError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "new.binpb: schema_version: 3 is a newer result format than "
-              "this bis reads (1 to 2); read it with a newer bis");
+              "new.binpb: schema_version: 4 is a newer result format than "
+              "this bis reads (1 to 3); read it with a newer bis");
   }
   r.set_schema_version(0);
   try {
@@ -75,7 +75,7 @@ TEST(ResultFormat, NewerAndUnversionedFilesAreRefusedWithOneLine) {
     FAIL() << "an unversioned file was read";
   } catch (const FileError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "none.txtpb: schema_version: expected 1 to 2, got 0 (missing: "
+              "none.txtpb: schema_version: expected 1 to 3, got 0 (missing: "
               "not a result file?)");
   }
 }
@@ -87,13 +87,13 @@ TEST(ResultFormat, DiffSeesNoDifferenceBetweenFormatsOfTheSameContent) {
   const std::string dir = scratch_dir("result_format_diff");
   bis::v1::ResultFile r;
   read_result(kFormat1, &r);
-  write_proto(dir + "/current.binpb", r, false);
+  write_result(dir + "/current.binpb", r, false);
   const auto same = run_bis("diff " + kFormat1 + " " + dir + "/current.binpb");
   EXPECT_EQ(same.exit_code, 0) << same.output;
   EXPECT_NE(same.output.find(" agree"), std::string::npos) << same.output;
   // And a real difference in an old file is still found.
   r.mutable_episodes(5)->mutable_metrics()->set_collisions(99);
-  write_proto(dir + "/changed.binpb", r, false);
+  write_result(dir + "/changed.binpb", r, false);
   const auto changed =
       run_bis("diff " + kFormat1 + " " + dir + "/changed.binpb");
   EXPECT_EQ(changed.exit_code, 1) << changed.output;
@@ -150,7 +150,7 @@ TEST(ResultFormat, ANewerFileFailsTheCommandsWithExitTwo) {
         std::string("report --out=" + dir + " ")}) {
     const auto out = run_bis(cmd + dir + "/newer.binpb");
     EXPECT_EQ(out.exit_code, 2) << cmd << out.output;
-    EXPECT_NE(out.output.find(dir + "/newer.binpb: schema_version: 3 is a "
+    EXPECT_NE(out.output.find(dir + "/newer.binpb: schema_version: 4 is a "
                                     "newer result format"),
               std::string::npos)
         << cmd << out.output;

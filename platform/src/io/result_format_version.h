@@ -9,9 +9,13 @@
 
 namespace bis::host {
 
-/// The format this build writes. 2: replications (episodes ordered by
-/// configuration, scenario, replication) and common noise streams by default.
-inline constexpr uint32_t kResultFormatVersion = 2;
+/// The format this build writes. 3: the file ends with its end marker
+/// (ResultFile.end), so a truncated file is refused. 2: replications
+/// (episodes ordered by configuration, scenario, replication) and common
+/// noise streams by default.
+inline constexpr uint32_t kResultFormatVersion = 3;
+/// The first format whose files carry ResultFile.end.
+inline constexpr uint32_t kFirstResultFormatWithEnd = 3;
 /// The oldest format this build reads. 1: one episode per (configuration,
 /// scenario), each configuration with its own noise stream.
 inline constexpr uint32_t kOldestResultFormatVersion = 1;

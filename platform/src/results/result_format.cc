@@ -1,5 +1,7 @@
 #include "results/result_format.h"
 
+#include <google/protobuf/text_format.h>
+
 #include <string>
 
 #include "io/proto_io.h"
@@ -31,8 +33,51 @@ void upgrade_result(bis::v1::ResultFile* result, const std::string& name) {
 
 void read_result(const std::filesystem::path& path,
                  bis::v1::ResultFile* result) {
-  read_proto(path, result);
-  upgrade_result(result, path.string());
+  read_proto(path, result, kMaxResultBytes);
+  const std::string name = path.string();
+  const uint32_t v = result->schema_version();
+  // Protobuf reads a file cut between two fields as a smaller whole; the
+  // end marker, written last, tells the two apart. Older formats have none.
+  if (v >= kFirstResultFormatWithEnd && v <= kResultFormatVersion) {
+    if (!result->has_end())
+      throw FileError(name + ": truncated: no end marker after " +
+                      std::to_string(result->episodes_size()) +
+                      " episodes (the file was cut short)");
+    const auto& end = result->end();
+    if (end.episodes() != static_cast<uint64_t>(result->episodes_size()) ||
+        end.configurations() !=
+            static_cast<uint64_t>(result->configurations_size()))
+      throw FileError(
+          name + ": end: expected " + std::to_string(result->episodes_size()) +
+          " episodes and " + std::to_string(result->configurations_size()) +
+          " configurations (what the file holds), got " +
+          std::to_string(end.episodes()) + " and " +
+          std::to_string(end.configurations()) + " (truncated or corrupt)");
+  }
+  result->clear_end();
+  upgrade_result(result, name);
+}
+
+void write_result(const std::filesystem::path& path,
+                  const bis::v1::ResultFile& result, bool overwrite) {
+  // The marker is serialised on its own and appended: a protobuf message
+  // followed by another is their merge, and as the highest-numbered field
+  // it is where serialising the result with it set would put it, so the
+  // (possibly large) result is not copied.
+  bis::v1::ResultFile tail;
+  tail.mutable_end()->set_episodes(result.episodes_size());
+  tail.mutable_end()->set_configurations(result.configurations_size());
+  std::string data;
+  if (is_binary_path(path)) {
+    data = serialize_deterministic(result) + serialize_deterministic(tail);
+  } else {
+    google::protobuf::TextFormat::Printer printer;
+    std::string end;
+    printer.PrintToString(result, &data);
+    printer.PrintToString(tail, &end);
+    data += end;
+  }
+  write_text_file(path, data, overwrite);
 }
 
 }  // namespace bis::host

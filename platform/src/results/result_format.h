@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 
 #include "bis/result.pb.h"
 #include "io/result_format_version.h"
@@ -22,9 +23,18 @@ namespace bis::host {
 /// `name` and the field) for a version outside the readable range.
 void upgrade_result(bis::v1::ResultFile* result, const std::string& name);
 
-/// Reads a result file (binary or text, by extension) and upgrades it.
+/// Reads a result file (binary or text, by extension) and upgrades it. A
+/// file of format 3 or later must end with its end marker (ResultFile.end)
+/// counting what it holds, else it was cut short and is refused naming the
+/// file; the marker is cleared. A file larger than kMaxResultBytes is
+/// refused unread.
 void read_result(const std::filesystem::path& path,
                  bis::v1::ResultFile* result);
+
+/// Writes `result` to `path` (write_proto: atomic; refuses an existing
+/// file unless `overwrite`) followed by its end marker.
+void write_result(const std::filesystem::path& path,
+                  const bis::v1::ResultFile& result, bool overwrite);
 
 }  // namespace bis::host
 
