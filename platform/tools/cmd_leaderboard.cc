@@ -3,17 +3,18 @@
 // score with its uncertainty, and any third party's method joined in.
 #include <gflags/gflags.h>
 #include <google/protobuf/text_format.h>
+#include <google/protobuf/util/json_util.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <optional>
 
 #include "analysis/track_report.h"
+#include "bis/leaderboard.pb.h"
 #include "command.h"
 #include "io/proto_io.h"
+#include "io/safe_file.h"
 #include "results/result_format.h"
 #include "results/result_merge.h"
 
@@ -100,17 +101,72 @@ Outputs outputs(size_t tracks) {
   return o;
 }
 
+// The files bis leaderboard writes besides results, each recognised by how
+// it begins (or, for the JSON, by what it is), so that a rerun refreshes
+// them and nothing else is replaced without --force. Recognising the
+// beginning it has always written (rather than a new marker) keeps the
+// published results/leaderboard.md and .json refreshable as they are.
+enum class Output { kMarkdown, kJson, kReport, kExperiment };
+
+constexpr char kReportOpening[] =
+    "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+    "<title>bis report: ";
+constexpr char kExperimentOpening[] = "# Written by bis leaderboard: ";
+
+bool starts_with(const std::string& text, const std::string& prefix) {
+  return text.compare(0, prefix.size(), prefix) == 0;
+}
+
+bool written_by_leaderboard(const fs::path& path, Output kind) {
+  switch (kind) {
+    case Output::kMarkdown: {
+      // tracks_markdown of no track: the heading and the explanation that
+      // every leaderboard begins with.
+      const std::string opening = host::tracks_markdown({});
+      return starts_with(host::read_head(path, opening.size()), opening);
+    }
+    case Output::kJson: {
+      bis::v1::Leaderboard board;
+      return google::protobuf::util::JsonStringToMessage(
+                 host::read_head(path, host::kMaxInputBytes), &board)
+                 .ok() &&
+             board.tracks_size() > 0;
+    }
+    case Output::kReport:
+      return starts_with(host::read_head(path, sizeof kReportOpening),
+                         kReportOpening);
+    case Output::kExperiment:
+      return starts_with(host::read_head(path, sizeof kExperimentOpening),
+                         kExperimentOpening);
+  }
+  return false;
+}
+
+// Refuses, unless --force, to replace at `path` anything bis leaderboard did
+// not write: another file, a link (even to a file it wrote) or a folder.
+void check_replaceable(const fs::path& path, Output kind) {
+  std::error_code ec;
+  if (FLAGS_force || !fs::exists(fs::symlink_status(path, ec))) return;
+  if (host::is_plain_file(path) && written_by_leaderboard(path, kind)) return;
+  throw host::FileError(path.string() +
+                        ": exists and was not written by bis leaderboard "
+                        "(pass --force to replace it)");
+}
+
 // Writes a track's sweep result where the leaderboard keeps it: replaced
 // when its inputs changed and it was written by a leaderboard; a file from
 // elsewhere is replaced only with --force.
 void store_result(const bis::v1::ResultFile& result, const fs::path& path) {
-  if (!fs::exists(path)) {
-    host::write_proto(path, result, false);
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(path, ec))) {
+    host::write_result(path, result, false);
     return;
   }
   bis::v1::ResultFile old;
   bool ours = FLAGS_force;
   try {
+    // A link is never taken for a result the leaderboard wrote.
+    if (!host::is_plain_file(path)) throw host::FileError("not a file");
     host::read_result(path, &old);
     ours = ours ||
            old.provenance().command().find(" leaderboard") != std::string::npos;
@@ -123,7 +179,7 @@ void store_result(const bis::v1::ResultFile& result, const fs::path& path) {
     throw host::FileError(path.string() +
                           ": exists and was not written by bis leaderboard "
                           "(pass --force to replace it)");
-  host::write_proto(path, result, true);
+  host::write_result(path, result, true);
 }
 
 // The contender's controllers on a track: the track's experiment with the
@@ -161,10 +217,9 @@ std::optional<fs::path> contender_experiment(const fs::path& track_file,
                            " on the track " + track.name() + ".\n" + body;
   // Rewritten only when it changes: its bytes are part of the input
   // fingerprint, and an unchanged file keeps the cached result valid.
-  std::ifstream in(path, std::ios::binary);
-  const std::string old((std::istreambuf_iterator<char>(in)),
-                        std::istreambuf_iterator<char>());
-  if (old != text) host::write_text_file(path, text, true);
+  check_replaceable(path, Output::kExperiment);
+  if (host::read_head(path, text.size() + 1) != text)
+    host::write_text_file(path, text, true);
   return path;
 }
 
@@ -236,23 +291,42 @@ void join_result(const std::string& file, std::vector<Track>* tracks) {
                         std::to_string(tracks->size()) + " experiments)");
 }
 
-// Writes the reports, one per track: `first` for the first, the others
-// beside it as <stem>_<track>.html. Returns their paths.
+// Where the reports go, one per track: `first` for the first, the others
+// beside it as <stem>_<track>.html.
+std::vector<fs::path> report_paths(const std::vector<std::string>& names,
+                                   const fs::path& first) {
+  std::vector<fs::path> paths;
+  for (size_t i = 0; i < names.size(); ++i)
+    paths.push_back(i == 0 ? first
+                           : first.parent_path() /
+                                 (first.stem().string() + "_" + names[i] +
+                                  first.extension().string()));
+  return paths;
+}
+
+// Writes the reports to `paths` (report_paths; none for --report=none);
+// returns them.
 std::vector<std::string> write_reports(const std::vector<Track>& tracks,
-                                       const fs::path& first,
+                                       const std::vector<fs::path>& paths,
                                        const host::UncertaintyOptions& stats) {
   std::vector<std::string> reports;
-  for (size_t i = 0; i < tracks.size(); ++i) {
-    const fs::path path =
-        i == 0 ? first
-               : first.parent_path() /
-                     (first.stem().string() + "_" + tracks[i].spec.name() +
-                      first.extension().string());
+  for (size_t i = 0; i < paths.size() && i < tracks.size(); ++i)
     reports.push_back(
         write_experiment_report(tracks[i].result, tracks[i].experiment.string(),
-                                FLAGS_plugins, path.string(), stats));
-  }
+                                FLAGS_plugins, paths[i].string(), stats));
   return reports;
+}
+
+// The names the tracks' experiments give themselves (their file's stem if
+// none), which name their files.
+std::vector<std::string> track_names(const std::vector<std::string>& files) {
+  std::vector<std::string> names;
+  for (const auto& f : files) {
+    bis::v1::Experiment e;
+    host::read_proto(f, &e);
+    names.push_back(e.name().empty() ? fs::path(f).stem().string() : e.name());
+  }
+  return names;
 }
 
 }  // namespace
@@ -316,6 +390,28 @@ int run_leaderboard(const std::vector<std::string>& args) {
       throw std::invalid_argument("--splits: expected 0 or more");
     const int jobs = jobs_or_cores(FLAGS_jobs);
     const Outputs out = outputs(experiments.size());
+    // Other experiments than the headline ones write files of their own
+    // names into a shared results folder, so the headline leaderboard and
+    // report are never overwritten by a custom one.
+    const std::vector<std::string> names = track_names(experiments);
+    std::string suffix;
+    if (!headline && !out.single_result)
+      for (const auto& n : names) suffix += (suffix.empty() ? "_" : "+") + n;
+    const fs::path markdown =
+        FLAGS_markdown.empty() ? out.folder / ("leaderboard" + suffix + ".md")
+                               : fs::path(FLAGS_markdown);
+    const fs::path json =
+        markdown.parent_path() / (markdown.stem().string() + ".json");
+    std::vector<fs::path> report_files;
+    if (FLAGS_report != "none")
+      report_files = report_paths(
+          names, FLAGS_report.empty()
+                     ? markdown.parent_path() / ("report" + suffix + ".html")
+                     : fs::path(FLAGS_report));
+    // Checked before anything runs, so a refusal costs no sweep.
+    check_replaceable(markdown, Output::kMarkdown);
+    check_replaceable(json, Output::kJson);
+    for (const auto& r : report_files) check_replaceable(r, Output::kReport);
     std::vector<Track> tracks = sweep_tracks(experiments, out, jobs);
     if (!FLAGS_contender.empty())
       join_contender(FLAGS_contender, out, jobs, &tracks);
@@ -330,28 +426,10 @@ int run_leaderboard(const std::vector<std::string>& args) {
       analyses.push_back(host::analyze_track(
           t.result, t.spec.title().empty() ? t.spec.name() : t.spec.title(),
           t.spec.paper_table(), stats));
-    // Other experiments than the headline ones write files of their own
-    // names into a shared results folder, so the headline leaderboard and
-    // report are never overwritten by a custom one.
-    std::string suffix;
-    if (!headline && !out.single_result)
-      for (const auto& t : tracks)
-        suffix += (suffix.empty() ? "_" : "+") + t.spec.name();
-    const fs::path markdown =
-        FLAGS_markdown.empty() ? out.folder / ("leaderboard" + suffix + ".md")
-                               : fs::path(FLAGS_markdown);
     host::write_text_file(markdown, host::tracks_markdown(analyses), true);
-    const fs::path json =
-        markdown.parent_path() / (markdown.stem().string() + ".json");
     host::write_text_file(json, host::leaderboard_json(analyses), true);
-    std::vector<std::string> reports;
-    if (FLAGS_report != "none")
-      reports = write_reports(
-          tracks,
-          FLAGS_report.empty()
-              ? markdown.parent_path() / ("report" + suffix + ".html")
-              : fs::path(FLAGS_report),
-          stats);
+    const std::vector<std::string> reports =
+        write_reports(tracks, report_files, stats);
     std::printf(
         "Hybrid score: the largest mean efficiency over a method's grid among "
         "configurations with < 0.05 collisions per episode; 95%% bootstrap "
