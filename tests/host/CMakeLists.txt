@@ -75,7 +75,7 @@ if(BIS_WITH_MPI)
 endif()
 # Reliability: faulty plugins in one sweep, kill -9 and resume, malformed
 # inputs, plugin trust (ctest -L reliability).
-foreach(t fault journal malformed_input trust)
+foreach(t fault journal malformed_input trust file_safety)
   bis_add_host_test(host_${t}_test SOURCES ${t}_test.cc LABELS reliability)
 endforeach()
 # The report and replay pages in headless Chromium (screenshots land in
