@@ -10,6 +10,7 @@
 #include "bis/result.pb.h"
 #include "io/proto_io.h"
 #include "results/provenance.h"
+#include "results/result_format.h"
 #include "support/command.hpp"
 
 namespace bis::host {
@@ -31,9 +32,11 @@ std::string single_process_result(const std::string& dir) {
   return out;
 }
 
+// Read as every command reads a result (a golden of an older format is
+// brought to the current one), so that only the content is compared.
 std::string content_of(const std::string& path) {
   bis::v1::ResultFile r;
-  read_proto(path, &r);
+  read_result(path, &r);
   return serialize_deterministic(deterministic_content(r));
 }
 
