@@ -225,8 +225,23 @@ TEST(FileSafety, AResultCutBetweenTwoRecordsIsRefused) {
       EXPECT_EQ(lines(c.output), 1) << c.output;
     }
   }
-  // The whole file and the older-format golden still read and compare.
-  const auto same = run_bis("diff " + full + " " + full);
+  // A text result cut after a whole record (its last line) likewise.
+  const std::string text = dir + "/full.txtpb";
+  ASSERT_EQ(run_bis("sweep --quiet --jobs=1 --experiment=" +
+                    tiny_experiment(dir) + " --out=" + text)
+                .exit_code,
+            0);
+  const std::string whole = read_file(text);
+  const std::string cut_text = dir + "/cut.txtpb";
+  write(cut_text, whole.substr(0, whole.rfind("end {")));
+  const auto t = run_bis("export " + cut_text);
+  EXPECT_EQ(t.exit_code, 2) << t.output;
+  EXPECT_EQ(t.output, "bis export: " + cut_text +
+                          ": truncated: no end marker after 8 episodes (the "
+                          "file was cut short)\n");
+  // The whole files still read and compare equal (format-2 goldens: the
+  // Sweep tests).
+  const auto same = run_bis("diff " + full + " " + text);
   EXPECT_EQ(same.exit_code, 0) << same.output;
 }
 
