@@ -9,6 +9,7 @@ add_library(bis_fuzz_host STATIC
   ${src}/geometry/closest_points.cc
   ${src}/io/input_manifest.cc
   ${src}/io/proto_io.cc
+  ${src}/io/safe_file.cc
   ${src}/loader/content_hash.cc
   ${src}/loader/instances.cc
   ${src}/loader/nearest_name.cc

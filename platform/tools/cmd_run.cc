@@ -12,6 +12,7 @@
 #include "loader/plugin_registry.h"
 #include "results/fingerprint.h"
 #include "results/provenance.h"
+#include "results/result_format.h"
 #include "run/execute.h"
 #include "run_options.h"
 #include "summary.h"
@@ -104,7 +105,7 @@ int run_run(const std::vector<std::string>& raw_args) {
     result.mutable_provenance()->set_input_fingerprint(
         host::fingerprint_of(inputs));
     host::store_manifest(inputs, result.mutable_provenance());
-    host::write_proto(FLAGS_out, result, FLAGS_force);
+    host::write_result(FLAGS_out, result, FLAGS_force);
     print_summary(result, stdout);
     std::printf("%zu episodes in %.2f s; result written to %s\n",
                 static_cast<size_t>(result.episodes_size()), wall,

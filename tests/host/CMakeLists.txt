@@ -76,7 +76,7 @@ endif()
 # Reliability: faulty plugins in one sweep, a result's identity (swapped
 # libraries, scenarios found by content), kill -9 and resume, malformed
 # inputs, plugin trust (ctest -L reliability).
-foreach(t fault identity journal malformed_input trust)
+foreach(t fault identity journal malformed_input trust file_safety)
   bis_add_host_test(host_${t}_test SOURCES ${t}_test.cc LABELS reliability)
 endforeach()
 # Scenario files and bis generate: exact sensing, every enum and number

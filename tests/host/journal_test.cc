@@ -57,7 +57,7 @@ TEST(Journal, ResumeKeepsIntactRecordsAndDropsATornTail) {
   const std::string dir = scratch_dir("journal_unit");
   const std::string path = dir + "/out.binpb.journal";
   {
-    Journal j = Journal::create(path, "sha1:abc");
+    Journal j = Journal::create(path, "sha1:abc", true);
     j.append(0, episode("a", 1));
     j.append(5, episode("b", 2));
     j.append(2, episode("c", 3));
@@ -111,7 +111,10 @@ TEST(Journal, ARefusedResumeNamesTheInputThatChanged) {
                                 {"scenario 's1'", "sha1:05"}};
   InputManifest after = before;
   after[1].value = "sha1:bb";
-  { Journal j = Journal::create(path, "sha1:f1\n" + manifest_text(before)); }
+  {
+    Journal j =
+        Journal::create(path, "sha1:f1\n" + manifest_text(before), true);
+  }
   std::unordered_map<size_t, bis::v1::Episode> got;
   try {
     Journal::resume(path, "sha1:f2\n" + manifest_text(after), 10, &got);
@@ -224,7 +227,7 @@ TEST(Journal, KillNineThenResumeGivesTheUninterruptedResult) {
 TEST(Journal, ResumeRefusesAJournalOfOtherInputs) {
   const std::string dir = scratch_dir("journal_other");
   const std::string out = dir + "/x.binpb";
-  { Journal j = Journal::create(out + ".journal", "sha1:0000"); }
+  { Journal j = Journal::create(out + ".journal", "sha1:0000", true); }
   const auto r =
       run_bis("sweep --quiet --resume --experiment=" + kSmokeExperiment +
               " --out=" + out);
