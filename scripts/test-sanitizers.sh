@@ -20,9 +20,11 @@ cmake --build "$root/build-asan" -j "$jobs"
 # (tests/host/distributed_test.cc says why).
 export ASAN_OPTIONS="handle_segv=0:handle_abort=0:detect_leaks=1:halt_on_error=1:abort_on_error=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-# The headless-Chromium tests (ReportBrowser, Replay3d) run in the normal
-# pass only: what they check is the browser drawing pages that bis wrote,
-# and Chromium is not instrumented; writing those pages stays covered here
-# by the report and replay tests that run in-process.
+# The headless-Chromium tests run in the normal pass only: what they check
+# is the browser drawing pages that bis wrote, and Chromium is not
+# instrumented; writing those pages stays covered here by the report and
+# replay tests that run in-process. Replay3d and Glance are not built here
+# (tests/host/CMakeLists.txt); ReportBrowser shares its program with those
+# report tests.
 ctest --test-dir "$root/build-asan" -j "$(nproc)" --output-on-failure \
   -E '^(ReportBrowser|Replay3d)\.' "$@"

@@ -73,35 +73,42 @@ if(BIS_WITH_MPI)
   target_compile_definitions(host_distributed_test PRIVATE
                              BIS_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
-# Reliability: faulty plugins in one sweep, a result's identity (swapped
-# libraries, scenarios found by content), kill -9 and resume, malformed
+# Reliability: faulty plugins in one sweep, kill -9 and resume, malformed
 # inputs, plugin trust (ctest -L reliability).
-foreach(t fault identity journal malformed_input trust file_safety)
+foreach(t fault journal malformed_input trust)
   bis_add_host_test(host_${t}_test SOURCES ${t}_test.cc LABELS reliability)
 endforeach()
-# Scenario files and bis generate: exact sensing, every enum and number
-# range-checked, generate's flags and sets (ctest -L reliability).
-bis_add_host_test(host_scenario_integrity_test
-                  SOURCES scenario_integrity_test.cc LABELS reliability)
-# Processes and the command line: workers die with their host, Python
-# imports and exits are bounded, flags and numbers are checked.
-bis_add_host_test(host_process_test SOURCES process_test.cc LABELS reliability)
+# Integrity, in one program (one link, not four): a result's identity
+# (swapped libraries, scenarios found by content, contenders), outputs and
+# reads (links, truncation, bounds), scenario files and bis generate (exact
+# sensing, every field range-checked, sets whole or not at all), processes
+# and the command line (workers die with their host, Python imports and
+# exits bounded, flags and numbers checked).
+bis_add_host_test(host_integrity_test
+                  SOURCES identity_test.cc file_safety_test.cc
+                          scenario_integrity_test.cc process_test.cc
+                  LABELS reliability)
 if(TARGET bis_python_bridge)
-  add_dependencies(host_process_test bis_python_bridge)
+  add_dependencies(host_integrity_test bis_python_bridge)
 endif()
 # The report and replay pages in headless Chromium (screenshots land in
 # tests/screenshots of the build folder).
 bis_add_host_test(host_report_test SOURCES report_test.cc)
-# The pages' layout at 1200 x 800 in headless Chromium: width, markers,
-# labels, the profile's lines, the replay's title, legend, grid and lengths.
-bis_add_host_test(host_report_layout_test SOURCES report_layout_test.cc
-                  LABELS browser)
-# The replay's 3-D view (three.js on WebGL, SwiftShader) in headless
-# Chromium; its screenshot is decoded with zlib (ctest -L browser).
-find_package(ZLIB REQUIRED)
-bis_add_host_test(host_replay_3d_test SOURCES replay_3d_test.cc
-                  LABELS browser)
-target_link_libraries(host_replay_3d_test PRIVATE ZLIB::ZLIB)
+# The browser tests check Chromium drawing pages that bis wrote; Chromium is
+# not instrumented, so a sanitizer build does not build them (writing those
+# pages stays covered there by the report and replay tests in-process).
+if(NOT BIS_SANITIZE)
+  # The pages' layout at 1200 x 800 in headless Chromium: width, markers,
+  # labels, the profile's lines, the replay's title, legend, grid and lengths.
+  bis_add_host_test(host_report_layout_test SOURCES report_layout_test.cc
+                    LABELS browser)
+  # The replay's 3-D view (three.js on WebGL, SwiftShader) in headless
+  # Chromium; its screenshot is decoded with zlib (ctest -L browser).
+  find_package(ZLIB REQUIRED)
+  bis_add_host_test(host_replay_3d_test SOURCES replay_3d_test.cc
+                    LABELS browser)
+  target_link_libraries(host_replay_3d_test PRIVATE ZLIB::ZLIB)
+endif()
 bis_add_host_test(host_episode_test SOURCES episode_test.cc)
 # bis leaderboard: tracks, statistics, contenders (the example controller).
 bis_add_host_test(host_leaderboard_test SOURCES leaderboard_test.cc)
