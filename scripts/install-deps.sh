@@ -20,7 +20,7 @@ packages=(
   libprotobuf-dev protobuf-compiler
   libgflags-dev
   nlohmann-json3-dev
-  liburdfdom-dev liborocos-kdl-dev libkdl-parser-dev
+  liburdfdom-dev liborocos-kdl-dev libkdl-parser-dev libtinyxml2-dev
   libgtest-dev libgmock-dev
   libbenchmark-dev
   python3-dev pybind11-dev python3-numpy python3-pytest

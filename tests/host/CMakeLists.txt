@@ -34,6 +34,10 @@ bis_add_host_test(host_generator_test SOURCES generator_test.cc)
 bis_add_host_test(host_scale_test SOURCES scale_test.cc)
 # URDF robots from the command line (--urdf, unusable files).
 bis_add_host_test(host_urdf_cli_test SOURCES urdf_cli_test.cc)
+# URDF files that were read wrong or crashed every command (ctest -L
+# reliability).
+bis_add_host_test(host_urdf_reliability_test SOURCES urdf_reliability_test.cc
+                  LABELS reliability)
 # Defaults that work: a user's arm in the scaled world on defaults alone.
 bis_add_host_test(host_urdf_defaults_test SOURCES urdf_defaults_test.cc)
 # Worlds with several humans and obstacles, Theorem 1 per constraint.

@@ -25,3 +25,10 @@ add_dependencies(robots_urdf_test bis_robot_urdf)
 target_compile_definitions(robots_urdf_test PRIVATE
   BIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BIS_URDF_PLUGIN="$<TARGET_FILE:bis_robot_urdf>")
+
+# URDF files that must be refused, not read wrong or crash on (ctest -L
+# reliability): bad values, loops, long names, deep nesting.
+bis_add_gtest(robots_urdf_reliability_test SOURCES urdf_reliability_test.cc
+              LIBS bis_urdf_model LABELS reliability)
+target_compile_definitions(robots_urdf_reliability_test PRIVATE
+  BIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

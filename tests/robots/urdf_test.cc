@@ -2,23 +2,28 @@
 // (tests/fixtures/urdf/arm4dof_urdf.urdf) gives the built-in arm4dof's
 // kinematics, closest points, Jacobians, reference control and metric; the
 // bundled arms agree with KDL's own forward kinematics and Jacobian solvers
-// on the same files; and unusable files are refused naming the element.
+// on the same files; unusable files are refused naming the element; and the
+// links keep their file order.
 #include <gtest/gtest.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/tree.hpp>
 #include <kdl_parser/kdl_parser.hpp>
 #include <random>
+#include <regex>
 #include <string>
 
 #include "robots/model_cases.hpp"
 #include "robots/robot_instance.hpp"
 #include "robots/urdf/urdf_chain.hpp"
+#include "robots/urdf/urdf_structure.hpp"
 
 namespace bis::test {
 namespace {
@@ -301,6 +306,34 @@ TEST(UrdfFiles, UnusableOnesAreRefusedNamingTheElement) {
               std::string::npos)
         << e.what();
   }
+}
+
+// Links keep the order the regular expression the scan replaces gave.
+TEST(UrdfFiles, LinkOrderIsThatOfTheRegularExpression) {
+  const std::regex declared("<link\\s+name\\s*=\\s*[\"']([^\"']+)[\"']");
+  for (const std::string& path :
+       {std::string(BIS_SOURCE_DIR) + "/robots/ur5e.urdf",
+        std::string(BIS_SOURCE_DIR) + "/robots/panda.urdf",
+        urdf_fixture("arm4dof_urdf.urdf"), urdf_fixture("mixed_joints.urdf"),
+        urdf_fixture("desk_arm.urdf")}) {
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes(std::istreambuf_iterator<char>(in), {});
+    std::vector<std::pair<size_t, std::string>> expected;
+    for (auto it = std::sregex_iterator(bytes.begin(), bytes.end(), declared);
+         it != std::sregex_iterator(); ++it)
+      expected.emplace_back(static_cast<size_t>(it->position(0)),
+                            (*it)[1].str());
+    EXPECT_FALSE(expected.empty()) << path;
+    EXPECT_EQ(robots::declared_links(bytes), expected) << path;
+  }
+  const std::string odd =
+      "<link name='a\"<linkname=\"x\"/><link\n\tname = \"b\"/><link name=\"\"/>"
+      "<link  name=\"c";
+  std::vector<std::pair<size_t, std::string>> expected;
+  for (auto it = std::sregex_iterator(odd.begin(), odd.end(), declared);
+       it != std::sregex_iterator(); ++it)
+    expected.emplace_back(static_cast<size_t>(it->position(0)), (*it)[1].str());
+  EXPECT_EQ(robots::declared_links(odd), expected);
 }
 
 }  // namespace

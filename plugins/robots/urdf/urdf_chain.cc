@@ -19,7 +19,9 @@
 #include <map>
 #include <mutex>
 #include <numbers>
-#include <regex>
+#include <unordered_set>
+
+#include "robots/urdf/urdf_structure.hpp"
 
 namespace bis::robots {
 
@@ -35,16 +37,23 @@ constexpr double kFallbackAcceleration = std::numbers::pi;
 // The cap on effort-derived bounds (see the header).
 constexpr double kAccelerationCap = 10.0 * std::numbers::pi;
 
-// Keeps urdfdom's first error (console_bridge is process-global, so reads
-// are serialised).
-class FirstError : public console_bridge::OutputHandler {
+// Keeps urdfdom's errors (console_bridge is process-global, so reads are
+// serialised). urdfdom logs some and still returns a model (a collision
+// element whose radius is "nan" is logged and left out), so any error is
+// the file's refusal; warnings are not.
+class Errors : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*,
            int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first.empty())
-      first = text;
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;
+    std::string line;
+    for (const char c : text)
+      line += static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
+    if (!all.empty()) all += "; ";
+    all += line;
+    if (first.empty()) first = line;
   }
-  std::string first;
+  std::string first, all;
 };
 
 std::mutex& parse_mutex() {
@@ -183,12 +192,23 @@ std::string parameter_name(const std::string& urdf_name) {
   return out.empty() ? "_" : out;
 }
 
-UrdfFile::UrdfFile(const std::string& file) : model_(new Model) {
-  std::unique_ptr<Model> guard(model_);
+UrdfFile::UrdfFile(const std::string& file) {
   const std::string bytes = read_bytes(file);
+  read(file, bytes);
+}
+
+UrdfFile::UrdfFile(const std::string& file, const std::string& bytes) {
+  read(file, bytes);
+}
+
+void UrdfFile::read(const std::string& file, const std::string& bytes) {
+  std::unique_ptr<Model> guard(new Model);
+  model_ = guard.get();
+  // Before urdfdom and kdl_parser, which recurse without bounds.
+  check_structure(file, bytes);
   {
     std::lock_guard lock(parse_mutex());
-    FirstError errors;
+    Errors errors;
     console_bridge::useOutputHandler(&errors);
     struct Restore {  // also when parseURDF throws
       ~Restore() { console_bridge::restorePreviousOutputHandler(); }
@@ -203,6 +223,7 @@ UrdfFile::UrdfFile(const std::string& file) : model_(new Model) {
         why = "not an XML document (" + why + ")";
       throw UrdfError(file + ": " + why);
     }
+    if (!errors.all.empty()) throw UrdfError(file + ": " + errors.all);
   }
   const urdf::ModelInterface& m = *model_->urdf;
   info_.file = file;
@@ -213,20 +234,17 @@ UrdfFile::UrdfFile(const std::string& file) : model_(new Model) {
   // Links in file order: urdfdom keeps maps, so the order comes from the
   // <link name=...> elements in the bytes (declaration order).
   std::vector<std::pair<size_t, std::string>> links;
-  const std::regex declared("<link\\s+name\\s*=\\s*[\"']([^\"']+)[\"']");
-  for (auto it = std::sregex_iterator(bytes.begin(), bytes.end(), declared);
-       it != std::sregex_iterator(); ++it) {
-    const std::string name = (*it)[1].str();
-    if (m.links_.count(name) != 0)
-      links.emplace_back(static_cast<size_t>(it->position(0)), name);
+  std::unordered_set<std::string> found;
+  for (auto& [pos, name] : declared_links(bytes)) {
+    if (m.links_.count(name) == 0) continue;
+    found.insert(name);
+    links.emplace_back(pos, std::move(name));
   }
-  for (const auto& [name, link] : m.links_) {  // any the scan missed
-    bool found = false;
-    for (const auto& l : links) found = found || l.second == name;
-    if (!found) links.emplace_back(bytes.size(), name);
-  }
+  for (const auto& [name, link] : m.links_)  // any the scan missed
+    if (found.count(name) == 0) links.emplace_back(bytes.size(), name);
   std::stable_sort(links.begin(), links.end());
   for (const auto& [pos, name] : links) info_.links.push_back(name);
+  check_values(file, m, info_.links);
   // The default tip: the deepest leaf, the first in file order among ties.
   int best_depth = -1;
   for (const std::string& name : info_.links) {

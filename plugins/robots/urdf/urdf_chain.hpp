@@ -1,11 +1,15 @@
 // A serial chain read from a URDF file: what the URDF robot model needs,
 // checked once when the file is read.
 //
-// Reading: urdfdom parses the file (its errors, caught from console_bridge,
-// become one line naming the file and the element); the chain runs from a
-// base link to a tip link through the file's joints. Revolute and prismatic
-// joints need <limit> (position and velocity; the effort is optional, see
-// below); continuous joints need a velocity limit and have no position
+// Reading: the file's structure is checked first (urdf_structure.hpp: XML
+// depth, name lengths, loops and cycles, before any recursive code sees
+// them); urdfdom then parses it (its errors, caught from console_bridge,
+// become one line naming the file and the element, even where it would
+// return a model without the element), and the values it read are checked
+// (urdf_structure.hpp: finite, lengths and masses not negative); the chain runs
+// from a base link to a tip link through the file's joints. Revolute and
+// prismatic joints need <limit> (position and velocity; the effort is optional,
+// see below); continuous joints need a velocity limit and have no position
 // limit; fixed joints are folded
 // into the transforms; floating and planar joints are refused.
 //
@@ -34,18 +38,12 @@
 #define BIS_ROBOTS_URDF_URDF_CHAIN_HPP_
 
 #include <Eigen/Geometry>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace bis::robots {
+#include "robots/urdf/urdf_error.hpp"
 
-/// A URDF file that bis cannot use; what() is one line naming the file and
-/// the element.
-class UrdfError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace bis::robots {
 
 /// One joint of the chain from the base link to the tip link.
 struct UrdfJoint {
@@ -101,6 +99,9 @@ class UrdfFile {
  public:
   /// Reads and checks the file. Throws UrdfError.
   explicit UrdfFile(const std::string& file);
+  /// Reads and checks `bytes`, the contents of `file` (which errors name
+  /// and info() gives). Throws UrdfError.
+  UrdfFile(const std::string& file, const std::string& bytes);
   ~UrdfFile();
   UrdfFile(const UrdfFile&) = delete;
   UrdfFile& operator=(const UrdfFile&) = delete;
@@ -117,8 +118,9 @@ class UrdfFile {
 
  private:
   struct Model;
+  void read(const std::string& file, const std::string& bytes);
   UrdfFileInfo info_;
-  Model* model_;
+  Model* model_ = nullptr;
 };
 
 /// [a-z0-9_]+ from a URDF name: lower case, other characters as '_'.
