@@ -73,6 +73,14 @@ TEST(UrdfCliReliability, BadValuesAreRefused) {
   expect_refused(kFixtures + "nan_mass.urdf", "mass");
 }
 
+TEST(UrdfCliReliability, FormatCharactersInValuesAreRefused) {
+  const std::string dir = scratch_dir("urdf_cli_reliability_format");
+  expect_refused(write(dir, "format.urdf",
+                       arm_with("radius=\"0.05\"",
+                                "radius=\"%s%s%s%s%s%s%s%s%s%s%s%s%n\"")),
+                 "<cylinder radius> contains '%'");
+}
+
 TEST(UrdfCliReliability, LoopsAreRefused) {
   expect_refused(kFixtures + "kinematic_loop.urdf", "joint 'loop_joint'");
   expect_refused(kFixtures + "self_loop.urdf", "joint 'self_joint'");

@@ -96,6 +96,16 @@ TEST(UrdfReliability, NegativeLengthsAndMassesAreRefused) {
                  {"joint 'joint1'", "<limit effort>"});
 }
 
+// urdfdom printed its message quoting the value with the value as the
+// format: "%s%n" crashed.
+TEST(UrdfReliability, FormatCharactersInValuesAreRefused) {
+  const std::string f = "format.urdf";
+  expect_refused(f, arm_with("radius=\"0.05\"", "radius=\"%s%s%s%s%s%s%n\""),
+                 {"<cylinder radius>", "'%'"});
+  expect_refused(f, arm_with("<mass value=\"1\"/>", "<mass value=\"%n%n%n\"/>"),
+                 {"<mass value>", "'%'"});
+}
+
 TEST(UrdfReliability, LoopsAndCyclesAreRefused) {
   expect_fixture_refused("kinematic_loop.urdf",
                          {"joint 'loop_joint'", "link 'link1'", "joint1"});

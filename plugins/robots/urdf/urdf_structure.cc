@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 
 #include "robots/urdf/urdf_error.hpp"
@@ -40,6 +41,21 @@ void check_names(const std::string& file, const tinyxml2::XMLElement& e) {
           file + ": " + at_line(e) + ": <" + e.Name() + " " + attr + "> has " +
           std::to_string(length) + " characters, more than " +
           std::to_string(kMaxUrdfNameLength) + " (the limit for names)");
+  }
+}
+
+// urdfdom passes some of its messages, which quote the value at fault,
+// to console_bridge as the printf format: a '%' in a value makes it read
+// arguments that are not there ("%s%n" crashes). No URDF number or name
+// has one; file names (URL-encoded ones) may, and urdfdom quotes none.
+void check_no_format(const std::string& file, const tinyxml2::XMLElement& e) {
+  for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a != nullptr;
+       a = a->Next()) {
+    if (std::string_view(a->Name()) == "filename") continue;
+    if (std::string_view(a->Value()).find('%') != std::string_view::npos)
+      throw UrdfError(file + ": " + at_line(e) + ": <" + e.Name() + " " +
+                      one_line(a->Name()) +
+                      "> contains '%', which no URDF number or name has");
   }
 }
 
@@ -202,6 +218,7 @@ void check_structure(const std::string& file, const std::string& bytes) {
                       ": XML elements nested deeper than " +
                       std::to_string(kMaxUrdfDepth) + " (the limit)");
     check_names(file, *e);
+    check_no_format(file, *e);
     if (const tinyxml2::XMLElement* c = e->FirstChildElement()) {
       e = c;
       ++depth;

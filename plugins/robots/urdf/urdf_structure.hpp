@@ -7,7 +7,8 @@
 // joints overflow the stack. check_structure() reads the bytes with
 // tinyxml2 (whose parser stops at a bounded depth) and walks the elements
 // without recursion, so none of those reaches them; each is refused with
-// one line naming the file and the element or the limit.
+// one line naming the file and the element or the limit. So is a '%' in a
+// value, which urdfdom's error messages would pass to printf as a format.
 //
 // urdfdom, on its side, reads "nan" or "-1" where a length or a mass
 // belongs either as an error it only logs (returning the model without the
@@ -42,9 +43,10 @@ constexpr size_t kMaxUrdfLinks = 2000;
 
 /// Checks the bytes of `file` as XML and as a tree of links and joints, as
 /// urdfdom will read them (the direct <link> and <joint> children of the
-/// first <robot> element): XML at all, nesting depth, name lengths, number
-/// of links, a joint whose parent is its child, a link with two parent
-/// joints, a cycle of joints. Throws UrdfError.
+/// first <robot> element): XML at all, nesting depth, name lengths, no '%'
+/// in a value (urdfdom would print it as a format), number of links, a joint
+/// whose parent is its child, a link with two parent joints, a cycle of joints.
+/// Throws UrdfError.
 void check_structure(const std::string& file, const std::string& bytes);
 
 /// The offsets and names of the `<link name="...">` elements in the bytes,
