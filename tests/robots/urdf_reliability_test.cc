@@ -115,6 +115,17 @@ TEST(UrdfReliability, LoopsAndCyclesAreRefused) {
                          {"joint 'cycle_ab'", "cycle", "link 'loop_b'"});
 }
 
+// A name may hold a line break (the fuzzer's find); the message stays one
+// line.
+TEST(UrdfReliability, NamesWithLineBreaksGiveOneLine) {
+  expect_refused("line_break.urdf",
+                 arm_with("<parent link=\"link1\"/>\n    <child "
+                          "link=\"flange\"/>",
+                          "<parent link=\"fl\nange\"/>\n    <child "
+                          "link=\"fl\nange\"/>"),
+                 {"link 'fl ange' is both its parent and its child"});
+}
+
 TEST(UrdfReliability, LongNamesAreRefused) {
   const std::string f = "long_name.urdf";
   const std::string name(50000, 'a');
