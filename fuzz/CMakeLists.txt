@@ -1,4 +1,5 @@
-# libFuzzer target over scenario and experiment parsing plus validation.
+# libFuzzer targets: scenario and experiment parsing plus validation
+# (bis_fuzz_inputs), URDF text (bis_fuzz_urdf, below).
 # Configured only with -DBIS_FUZZ=ON and clang (see README, "Fuzzing and
 # sanitizers"); what it links is built with coverage instrumentation, ASan
 # and UBSan. It compiles only the host code its inputs reach (loading,
@@ -31,3 +32,17 @@ target_link_libraries(bis_fuzz_host PUBLIC bis::sdk bis_proto
 add_executable(bis_fuzz_inputs fuzz_inputs.cc)
 target_link_libraries(bis_fuzz_inputs PRIVATE bis_fuzz_host)
 target_link_options(bis_fuzz_inputs PRIVATE -fsanitize=fuzzer)
+
+# libFuzzer target over URDF text (the URDF robots' reading: the structure
+# checks, urdfdom, kdl_parser). Its two sources only, not the plugin's
+# model library, to keep the fuzz build short; the Debian libraries are
+# found by plugins/robots/urdf/CMakeLists.txt.
+set(urdf ${PROJECT_SOURCE_DIR}/plugins/robots/urdf)
+add_executable(bis_fuzz_urdf fuzz_urdf.cc ${urdf}/urdf_chain.cc
+               ${urdf}/urdf_structure.cc)
+target_include_directories(bis_fuzz_urdf PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
+target_include_directories(bis_fuzz_urdf SYSTEM PRIVATE ${BIS_URDFDOM_INCLUDE}
+                           ${BIS_KDL_PARSER_INCLUDE} ${BIS_TINYXML2_INCLUDE})
+target_link_libraries(bis_fuzz_urdf PRIVATE bis::sdk ${BIS_KDL_PARSER} ${BIS_KDL}
+                      ${BIS_URDFDOM_MODEL} ${BIS_CONSOLE_BRIDGE} ${BIS_TINYXML2})
+target_link_options(bis_fuzz_urdf PRIVATE -fsanitize=fuzzer)

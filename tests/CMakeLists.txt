@@ -80,8 +80,9 @@ if(TARGET bis_python)
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python;BIS_BINARY=$<TARGET_FILE:bis>;BIS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
 
-# Fuzzing: fuzz/run_fuzz.sh builds the libFuzzer target in its own clang
-# configuration and runs a bounded number of inputs (ctest -L fuzz). Not in
+# Fuzzing: fuzz/run_fuzz.sh builds a libFuzzer target in its own clang
+# configuration and runs a bounded number of inputs (ctest -L fuzz); the two
+# share that configuration, so they never build at once. Not in
 # a BIS_SANITIZE build: the fuzzer is sanitized already, and clang's static
 # ASan runtime cannot load plugins built against GCC's.
 find_program(BIS_CLANGXX clang++)
@@ -89,7 +90,15 @@ if(BIS_BUILD_HOST AND BIS_CLANGXX AND NOT BIS_FUZZ AND NOT BIS_SANITIZE)
   add_test(NAME fuzz.inputs
     COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run_fuzz.sh ${CMAKE_BINARY_DIR}/fuzz
             20000 ${BIS_PLUGIN_OUTPUT_DIR})
-  set_tests_properties(fuzz.inputs PROPERTIES TIMEOUT 2400 LABELS fuzz)
+  set_tests_properties(fuzz.inputs PROPERTIES TIMEOUT 2400 LABELS fuzz
+                       RESOURCE_LOCK bis_fuzz_build)
+  # URDF text, for 20 seconds (the build it shares with fuzz.inputs adds
+  # the URDF reading's two sources).
+  add_test(NAME fuzz.urdf
+    COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run_fuzz.sh ${CMAKE_BINARY_DIR}/fuzz
+            1000000 ${BIS_PLUGIN_OUTPUT_DIR} urdf)
+  set_tests_properties(fuzz.urdf PROPERTIES TIMEOUT 2400 LABELS fuzz
+                       RESOURCE_LOCK bis_fuzz_build ENVIRONMENT BIS_FUZZ_SECONDS=20)
 endif()
 
 # The Debian package, unpacked, and the CI template for plugin authors run
