@@ -26,7 +26,7 @@ int lines(const std::string& text) {
   return n;
 }
 
-// A 128-character prefix of the output, for failure messages (a crash's
+// The first 400 characters of the output, for failure messages (a crash's
 // output, or a 50,000-character name, would be long).
 std::string head(const std::string& text) { return text.substr(0, 400); }
 
