@@ -34,10 +34,6 @@ bis_add_host_test(host_generator_test SOURCES generator_test.cc)
 bis_add_host_test(host_scale_test SOURCES scale_test.cc)
 # URDF robots from the command line (--urdf, unusable files).
 bis_add_host_test(host_urdf_cli_test SOURCES urdf_cli_test.cc)
-# URDF files that were read wrong or crashed every command (ctest -L
-# reliability).
-bis_add_host_test(host_urdf_reliability_test SOURCES urdf_reliability_test.cc
-                  LABELS reliability)
 # Defaults that work: a user's arm in the scaled world on defaults alone.
 bis_add_host_test(host_urdf_defaults_test SOURCES urdf_defaults_test.cc)
 # Worlds with several humans and obstacles, Theorem 1 per constraint.
@@ -82,15 +78,17 @@ endif()
 foreach(t fault journal malformed_input trust)
   bis_add_host_test(host_${t}_test SOURCES ${t}_test.cc LABELS reliability)
 endforeach()
-# Integrity, in one program (one link, not four): a result's identity
+# Integrity, in one program (one link, not five): a result's identity
 # (swapped libraries, scenarios found by content, contenders), outputs and
 # reads (links, truncation, bounds), scenario files and bis generate (exact
 # sensing, every field range-checked, sets whole or not at all), processes
 # and the command line (workers die with their host, Python imports and
-# exits bounded, flags and numbers checked).
+# exits bounded, flags and numbers checked), URDF files that were read wrong
+# or crashed every command.
 bis_add_host_test(host_integrity_test
                   SOURCES identity_test.cc file_safety_test.cc
                           scenario_integrity_test.cc process_test.cc
+                          urdf_reliability_test.cc
                   LABELS reliability)
 if(TARGET bis_python_bridge)
   add_dependencies(host_integrity_test bis_python_bridge)
