@@ -71,12 +71,15 @@ if(NOT BIS_SANITIZE)
 endif()
 
 # The Python module's tests (tests/python, pytest), against the build tree's
-# module and bis command.
+# module and bis command; labelled reliability too, for the Python classes
+# in a result's identity (an edited class refused on resume, a cached track
+# swept again).
 if(TARGET bis_python)
   add_test(NAME python.pytest
     COMMAND ${BIS_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
             ${PROJECT_SOURCE_DIR}/tests/python)
-  set_tests_properties(python.pytest PROPERTIES LABELS python TIMEOUT 300
+  set_tests_properties(python.pytest PROPERTIES
+    LABELS "python;reliability" TIMEOUT 300
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python;BIS_BINARY=$<TARGET_FILE:bis>;BIS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
 

@@ -165,6 +165,17 @@ TEST(Identity, ReplayRunsTheScenarioFileTheResultRanOnAndNoOther) {
       << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1);
   EXPECT_FALSE(fs::exists(dir + "/mine.html"));
+  // bis report re-simulates its trajectory figures the same way.
+  r = run_bis("report " + dir + "/mine.binpb --out=" + dir + "/report");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(r.output.find("bis report: scenario 'scenario_000' (" + hash +
+                          "): no file with the content it was run on"),
+            0u)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir + "/report/report.html"));
+  r = run_bis("report " + dir + "/mine.binpb --scenarios=" + dir +
+              "/mine --out=" + dir + "/report");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
   // Given the folder holding it, it replays.
   r = run_bis("replay " + dir + "/mine.binpb --episode=0 --scenarios=" + dir +
               "/mine --out=" + dir + "/mine.html");
