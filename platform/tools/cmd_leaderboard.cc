@@ -281,15 +281,22 @@ void join_contender(const std::string& file, const Outputs& out, int jobs,
 void join_result(const std::string& file, std::vector<Track>* tracks) {
   bis::v1::ResultFile extra;
   host::read_result(file, &extra);
+  // Why it fits none: for each track, the first of its scenarios,
+  // replications and options that differ.
+  std::string why;
   for (auto& t : *tracks) {
-    if (!host::incompatibility(t.result, extra).empty()) continue;
-    host::append_configurations(&t.result, extra, file);
-    return;
+    const std::string what = host::incompatibility(t.result, extra);
+    if (what.empty()) {
+      host::append_configurations(&t.result, extra, file);
+      return;
+    }
+    why += (why.empty() ? "" : ", ") + t.spec.name() + ": " +
+           (what == "shard" ? std::string("one of them is a shard")
+                            : "its " + what + " differ");
   }
-  throw host::FileError(file +
-                        ": scenarios, replications or options: expected "
-                        "those of one of the tracks (" +
-                        std::to_string(tracks->size()) + " experiments)");
+  throw host::FileError(file + ": fits no track (" + why +
+                        "); a result joins the track whose scenarios, "
+                        "replications and options it shares");
 }
 
 // Where the reports go, one per track: `first` for the first, the others

@@ -357,12 +357,12 @@ TEST(Leaderboard, TheExampleControllerJoinsAsAThirdPartysMethod) {
   EXPECT_EQ(
       serialize_deterministic(read_board(dir + "/again/leaderboard.json")),
       first);
-  // A result of other scenarios joins no track.
+  // A result of another sweep joins no track, and the line says why.
   const auto wrong = run_bis(base + " --contender_results=" + BIS_SOURCE_DIR +
                              "/results/golden/smoke.binpb");
   EXPECT_EQ(wrong.exit_code, 2);
-  EXPECT_NE(wrong.output.find("smoke.binpb: scenarios, replications or "
-                              "options: expected those of one of the tracks"),
+  EXPECT_NE(wrong.output.find("smoke.binpb: fits no track (base: its "
+                              "replications differ)"),
             std::string::npos)
       << wrong.output;
 }
