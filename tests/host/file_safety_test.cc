@@ -282,6 +282,17 @@ TEST(FileSafety, InputsAreReadWithABound) {
   EXPECT_EQ(large.output,
             "bis sweep: " + big + ": larger than 67108864 bytes\n");
   EXPECT_FALSE(fs::exists(dir + "/x.binpb"));
+  // So is an original benchmark's recording for bis import-original.
+  fs::create_directories(dir + "/original");
+  write(dir + "/original/LICENSE", "MIT\n");
+  const std::string recording = dir + "/original/data_0.json";
+  write(recording, "");
+  fs::resize_file(recording, (size_t{64} << 20) + 1);
+  const auto imported =
+      quick("import-original " + dir + "/original --out=" + dir + "/imported");
+  EXPECT_EQ(imported.exit_code, 2) << imported.output;
+  EXPECT_EQ(imported.output, "bis import-original: " + recording +
+                                 ": larger than 67108864 bytes\n");
 }
 
 }  // namespace

@@ -8,11 +8,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "io/proto_io.h"
+#include "io/safe_file.h"
 #include "loader/nearest_name.h"
 #include "scenario/scenario_set.h"
 #include "sim/random_stream.h"
@@ -291,11 +290,10 @@ bis::v1::Scenario import_original_scenario(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     throw FileError(file.string() + ": no such file");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw FileError(file.string() + ": cannot open for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return convert_original_scenario(text.str(), *index, file.string());
+  // A recording is a few hundred kB; the bound keeps a wrong file from
+  // being read without end.
+  return convert_original_scenario(read_file_bounded(file, kMaxInputBytes),
+                                   *index, file.string());
 }
 
 std::vector<std::filesystem::path> original_scenario_files(
