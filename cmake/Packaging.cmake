@@ -49,7 +49,9 @@ if(TARGET bis_python)
 endif()
 # cmake and a compiler are what a plugin author builds with
 # (find_package(bis CONFIG)); `mpirun -np N bis sweep` needs Open MPI's
-# launcher (the library is a dependency: the command is built with MPI).
-set(CPACK_DEBIAN_PACKAGE_SUGGESTS "cmake (>= 3.25), g++, openmpi-bin")
+# launcher (the library is a dependency: the command is built with MPI);
+# Result.to_pandas needs pandas.
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS
+    "cmake (>= 3.25), g++, openmpi-bin, python3-pandas")
 # Only what `cmake --install` installs goes in: no test or benchmark.
 include(CPack)

@@ -23,7 +23,7 @@ packages=(
   liburdfdom-dev liborocos-kdl-dev libkdl-parser-dev libtinyxml2-dev
   libgtest-dev libgmock-dev
   libbenchmark-dev
-  python3-dev pybind11-dev python3-numpy python3-pytest
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas
   libopenmpi-dev openmpi-bin
   time
   chromium

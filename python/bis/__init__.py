@@ -3,7 +3,7 @@
     import bis
     r = bis.load("results/golden/smoke.binpb")
     r.episodes["collisions"].mean()            # NumPy structured array
-    pandas.DataFrame(r.columns("intervals"))   # one line, when pandas is there
+    r.to_pandas("intervals")                   # a DataFrame, with pandas
 
 A result file of any format bis reads (binary ``.binpb`` or text) is read by
 the host's own reader, so the tables are exactly those of ``bis export``.
@@ -52,6 +52,18 @@ class Result:
         float64 (absent: NaN), counts and seeds uint64, text str."""
         names, arrays = self._file.table(table)
         return dict(zip(names, arrays))
+
+    def to_pandas(self, table: str = "episodes"):
+        """The table as a pandas DataFrame, columns and dtypes as
+        ``columns`` gives them (Debian's python3-pandas; pandas is imported
+        only here, so the module works without it)."""
+        try:
+            import pandas
+        except ImportError as e:
+            raise ImportError(
+                "Result.to_pandas needs pandas (Debian: python3-pandas); "
+                "Result.columns gives the same table as NumPy arrays") from e
+        return pandas.DataFrame(self.columns(table))
 
     def table(self, table: str) -> np.ndarray:
         """The table as a structured array (``episodes``, ``aggregates``,

@@ -40,6 +40,28 @@ def test_every_cell_equals_bis_export(golden, bis_command, table):
             assert same(loaded[name][i].item(), value), (table, i, name)
 
 
+@pytest.mark.parametrize("table", ["episodes", "aggregates", "intervals",
+                                   "methods"])
+def test_to_pandas_equals_bis_export_cell_by_cell(golden, bis_command, table):
+    pandas = pytest.importorskip("pandas")
+    code, out, err = bis_command("export", golden, "--format=json",
+                                 f"--table={table}")
+    assert code == 0, err
+    rows = json.loads(out)
+    frame = bis.load(str(golden)).to_pandas(table)
+    assert isinstance(frame, pandas.DataFrame)
+    assert list(frame.columns) == list(rows[0].keys())
+    assert len(frame) == len(rows) > 0
+    for i, row in enumerate(rows):
+        for name, value in row.items():
+            cell = frame[name].iloc[i]
+            assert same(cell.item() if hasattr(cell, "item") else cell,
+                        value), (table, i, name)
+    # The dtypes are the NumPy columns'.
+    if table == "episodes":
+        assert frame["seed"].dtype == np.uint64
+
+
 def test_columns_are_typed_for_numpy_and_pandas(golden):
     r = bis.load(str(golden))
     cols = r.columns("episodes")
