@@ -31,6 +31,11 @@ set(bis_python_files bis/__init__.py bis/__init__.pyi bis/py.typed)
 foreach(f ${bis_python_files})
   configure_file(${f} ${CMAKE_BINARY_DIR}/python/${f} COPYONLY)
 endforeach()
+# The interpreter it is built for: checked at import (bis/__init__.py) and
+# stated by `bis --version`.
+configure_file(bis/_built_for.py.in ${BIS_PYTHON_DIR}/_built_for.py @ONLY)
+set(built_for "${Python3_EXECUTABLE} (Python ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR})")
+target_compile_definitions(bis PRIVATE "BIS_PYTHON_BUILT_FOR=\"${built_for}\"")
 
 # The bridge that runs Python classes as controllers (`--python`), beside
 # the bundled plugins' folder rather than in it, so that no other command
@@ -45,4 +50,5 @@ install(TARGETS bis_python_bridge LIBRARY DESTINATION lib/bis/python)
 # Debian's folder for modules of its python3, whatever the multiarch LIBDIR.
 set(BIS_PYTHON_INSTALL_DIR lib/python3/dist-packages/bis)
 install(TARGETS bis_python LIBRARY DESTINATION ${BIS_PYTHON_INSTALL_DIR})
-install(FILES ${bis_python_files} DESTINATION ${BIS_PYTHON_INSTALL_DIR})
+install(FILES ${bis_python_files} ${BIS_PYTHON_DIR}/_built_for.py
+        DESTINATION ${BIS_PYTHON_INSTALL_DIR})

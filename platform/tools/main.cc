@@ -185,6 +185,12 @@ int main(int argc, char** argv) {
   }
   if (argc == 2 && !std::strcmp(argv[1], "--version")) {
     std::fputs(bis::host::version_report().c_str(), stdout);
+#ifdef BIS_PYTHON_BUILT_FOR
+    // The Python module and --python's bridge run on this interpreter only.
+    std::fputs("python module and --python built for " BIS_PYTHON_BUILT_FOR
+               "\n",
+               stdout);
+#endif
     return kExitOk;
   }
   if (argc < 2 || !std::strcmp(argv[1], "--help") ||

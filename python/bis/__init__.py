@@ -14,9 +14,23 @@ from __future__ import annotations
 import json
 from typing import Any, Dict, List, Optional
 
+import sys
+
 import numpy as np
 
-from . import _bis
+from . import _built_for
+
+# The extension is built for one interpreter; any other fails to find or
+# load it with a message that does not say why.
+if sys.version_info[:2] != _built_for.version:
+    raise ImportError(
+        "bis: this module is built for Python %d.%d (%s); this is Python "
+        "%d.%d (%s): run %s, or a venv made from it with "
+        "--system-site-packages" %
+        (*_built_for.version, _built_for.executable, *sys.version_info[:2],
+         sys.executable, _built_for.executable))
+
+from . import _bis  # noqa: E402
 
 __all__ = ["Episode", "Error", "Result", "load", "version", "abi_version",
            "result_format"]

@@ -2,6 +2,7 @@
 gives from the command line, and the rest of the file as dicts."""
 import json
 import math
+import pathlib
 import shutil
 import subprocess
 
@@ -193,3 +194,31 @@ def test_an_inconsistent_file_raises_bis_error_naming_it(tmp_path,
     with pytest.raises(bis.Error) as e:
         bis.load(str(bad)).episodes
     assert err.strip() == f"bis export: {e.value}"
+
+
+def test_the_interpreter_it_is_built_for_is_stated_and_checked(
+        tmp_path, bis_command):
+    """bis --version names the interpreter the module and the bridge are
+    built for; importing the module in another one fails with a line that
+    says which to use, not with a missing extension."""
+    import sys
+    code, out, _ = bis_command("--version")
+    assert code == 0
+    want = (f"python module and --python built for /usr/bin/python3 "
+            f"(Python {sys.version_info[0]}.{sys.version_info[1]})")
+    assert want in out.splitlines(), out
+    # The same package, told it was built for another interpreter.
+    copy = tmp_path / "bis"
+    shutil.copytree(pathlib.Path(bis.__file__).parent, copy)
+    (copy / "_built_for.py").write_text(
+        'version = (3, 0)\nexecutable = "/opt/python3.0/bin/python3"\n')
+    p = subprocess.run([sys.executable, "-c", "import bis"],
+                       capture_output=True, text=True, check=False,
+                       env={"PYTHONPATH": str(tmp_path),
+                            "PYTHONDONTWRITEBYTECODE": "1"})
+    assert p.returncode != 0
+    assert ("ImportError: bis: this module is built for Python 3.0 "
+            "(/opt/python3.0/bin/python3); this is Python "
+            f"{sys.version_info[0]}.{sys.version_info[1]} ({sys.executable})"
+            ": run /opt/python3.0/bin/python3, or a venv made from it with "
+            "--system-site-packages") in p.stderr, p.stderr
