@@ -31,19 +31,6 @@ struct Fd {
   ~Fd() { close_quietly(fd); }
 };
 
-void write_all(int fd, const std::string& data,
-               const std::filesystem::path& path) {
-  size_t done = 0;
-  while (done < data.size()) {
-    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw FileError(path.string() + ": cannot write: " + why());
-    }
-    done += static_cast<size_t>(n);
-  }
-}
-
 // A name for the temporary of `path` that is new in its folder: the first
 // try is ".NAME.tmp.PID", later ones add a random suffix. Exclusive
 // creation without following links means a file or link planted at any of
@@ -92,6 +79,19 @@ void rename_into_place(const std::filesystem::path& tmp,
 }
 
 }  // namespace
+
+void write_all(int fd, const std::string& data,
+               const std::filesystem::path& path) {
+  size_t done = 0;
+  while (done < data.size()) {
+    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw FileError(path.string() + ": cannot write: " + why());
+    }
+    done += static_cast<size_t>(n);
+  }
+}
 
 std::string read_fd_bounded(int fd, const std::filesystem::path& path,
                             size_t max_bytes) {

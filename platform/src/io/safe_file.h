@@ -35,6 +35,11 @@ inline constexpr size_t kMaxResultBytes = INT_MAX;
 std::string read_file_bounded(const std::filesystem::path& path,
                               size_t max_bytes);
 
+/// Writes all of `data` to `fd` (retrying short writes and EINTR); a
+/// failure is a FileError "PATH: cannot write: REASON".
+void write_all(int fd, const std::string& data,
+               const std::filesystem::path& path);
+
 /// Writes `data` to `path` atomically: a temporary of a fresh name in the
 /// same folder (O_EXCL|O_NOFOLLOW, so nothing planted at that name is
 /// written through) is written, synced and renamed over `path`. Unless

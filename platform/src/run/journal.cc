@@ -19,20 +19,6 @@ constexpr size_t kMagicSize = sizeof(kMagic) - 1;
 // Syncs are batched: at most one per this interval while appending.
 constexpr auto kSyncInterval = std::chrono::milliseconds(50);
 
-void write_all(int fd, const std::string& data,
-               const std::filesystem::path& path) {
-  size_t done = 0;
-  while (done < data.size()) {
-    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw FileError(path.string() +
-                      ": cannot write: " + std::strerror(errno));
-    }
-    done += static_cast<size_t>(n);
-  }
-}
-
 // What differs between the identity a journal was written for and this
 // sweep's: "fingerprint[ shard i/N]\n" and the manifest's lines (journals of
 // older versions hold the first line only).
