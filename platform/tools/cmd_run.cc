@@ -14,27 +14,16 @@
 #include "results/provenance.h"
 #include "results/result_format.h"
 #include "run/execute.h"
-#include "run_options.h"
+#include "single_configuration.h"
 #include "summary.h"
 
 DECLARE_string(plugins);
-DEFINE_string(scenario, "",
-              "Scenario file or folder (default: the bundled smoke set)");
-DEFINE_string(robot, "ball3d", "Robot model plugin");
-DEFINE_string(controller, "none", "Controller plugin");
 DEFINE_bool(trace, false,
             "Record per-frame traces (states, u0, u, d, d_dot, phi, alpha, "
             "beta, mu, gamma, I_A, I_B)");
 DECLARE_string(out);
 DECLARE_bool(force);
 DECLARE_int32(jobs);
-DEFINE_string(estimation, "kalman",
-              "What controllers see: kalman (estimates, the paper) or "
-              "ground_truth (the original benchmark)");
-DEFINE_string(safety_score, "bis",
-              "Safety score: bis (approaching frames) or paper");
-DEFINE_string(human, "passive",
-              "Human: passive (replays its recording) or interactive");
 
 namespace bis::tools {
 
@@ -56,35 +45,8 @@ int run_run(const std::vector<std::string>& raw_args) {
                                1u, std::thread::hardware_concurrency()));
     const host::ExecuteOptions exec = execution_options(FLAGS_plugins, jobs);
     auto registry = host::load_plugins(FLAGS_plugins);
-    host::RunPlan plan;
-    bis::v1::Options options =
-        parse_run_options(FLAGS_estimation, FLAGS_safety_score, FLAGS_human);
-    options.set_trace(FLAGS_trace);
-    host::set_options(&plan, options);
-    host::ConfigSpec config;
-    config.robot = &registry.get(FLAGS_robot, BIS_KIND_ROBOT);
-    config.controller = &registry.get(FLAGS_controller, BIS_KIND_CONTROLLER);
-    std::vector<std::pair<std::string, std::string>> given;
-    for (const auto& p : params)
-      given.push_back(host::split_assignment(p, "--param"));
-    config.controller_params =
-        host::resolve_params(*config.controller, given, "--param");
-    given.clear();
-    for (const auto& p : robot_params)
-      given.push_back(host::split_assignment(p, "--robot_param"));
-    config.robot_params =
-        host::resolve_params(*config.robot, given, "--robot_param");
-    plan.configs.push_back(config);
-    const std::string scen = FLAGS_scenario.empty()
-                                 ? bundled_scenarios_dir() + "/smoke"
-                                 : FLAGS_scenario;
-    plan.scenarios = host::load_scenarios(
-        scen, {.default_interactive = plan.options.interactive,
-               .lookahead = plan.options.bis_lookahead});
-    // After the scenarios: they may ask for interactive humans with
-    // --human=passive.
-    if (host::needs_human_agents(plan))
-      plan.human = host::default_human(registry);
+    host::RunPlan plan =
+        single_configuration_plan(registry, params, robot_params, FLAGS_trace);
     plan.experiment = "run";
     std::error_code ec;
     if (!FLAGS_force && std::filesystem::exists(FLAGS_out, ec))
