@@ -56,6 +56,8 @@ if(BIS_BUILD_HOST)
   find_package(Protobuf REQUIRED)
   find_package(gflags REQUIRED)
   find_package(nlohmann_json 3.9 REQUIRED)  # ordered_json
+  # bis falsify's CMA-ES (pagmo 2.18, Debian's libpagmo-dev).
+  find_package(pagmo 2.18 REQUIRED)
   if(BIS_WITH_MPI)
     find_package(MPI REQUIRED COMPONENTS C)
   endif()

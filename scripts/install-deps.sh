@@ -20,6 +20,7 @@ packages=(
   libprotobuf-dev protobuf-compiler
   libgflags-dev
   nlohmann-json3-dev
+  libpagmo-dev
   liburdfdom-dev liborocos-kdl-dev libkdl-parser-dev libtinyxml2-dev
   libgtest-dev libgmock-dev
   libbenchmark-dev

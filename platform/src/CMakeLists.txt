@@ -103,3 +103,11 @@ if(BIS_WITH_MPI)
 else()
   target_sources(bis_host PRIVATE run/mpi_unavailable.cc)
 endif()
+
+# bis falsify's search: apart from bis_host so that only the command and its
+# tests link pagmo (and its TBB).
+add_library(bis_falsify STATIC
+  falsify/cmaes_batches.cc
+  falsify/human_motion.cc
+  falsify/search.cc)
+target_link_libraries(bis_falsify PUBLIC bis_host PRIVATE Pagmo::pagmo)

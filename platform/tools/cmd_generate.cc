@@ -24,7 +24,7 @@ DEFINE_double(seconds, 30,
               "Length of each scenario in seconds (> 0, at most 360000 "
               "frames at --fps)");
 DEFINE_double(fps, 20, "Frames per second (0.1 to 10000)");
-DEFINE_uint64(seed, 1, "Seed of the set (each scenario derives its own)");
+DECLARE_uint64(seed);
 DEFINE_int32(humans, 1,
              "Number of HUMAN agents, each with a recorded motion (with more "
              "than one, or with obstacles, they avoid each other and the "

@@ -13,13 +13,13 @@ const std::vector<Command>& commands() {
        "[--param name=value ...] [--trace] [--out=FILE]",
        "tools/cmd_run.cc",
        "plugins,urdf,package_path,python,out,force,jobs,isolate,episode_"
-       "timeout",
+       "timeout,scenario,robot,controller,estimation,safety_score,human",
        &run_run},
       {"generate",
        "generate a scenario set (goals, obstacles and the humans' motion)",
        "bis generate --count=N --seconds=S --fps=F --seed=K [--humans=N] "
        "[--obstacles=M] --out=DIR",
-       "tools/cmd_generate.cc", "plugins,urdf,package_path,out,format",
+       "tools/cmd_generate.cc", "plugins,urdf,package_path,out,format,seed",
        &run_generate},
       {"import-original",
        "convert the original benchmark's recorded scenarios (data_K.json)",
@@ -33,6 +33,16 @@ const std::vector<Command>& commands() {
        "plugins,urdf,package_path,python,out,force,jobs,experiment,isolate,"
        "episode_timeout",
        &run_sweep},
+      {"falsify",
+       "search for a plausible human that makes a configuration collide",
+       "bis falsify (--robot=NAME --controller=NAME [--param name=value ...] "
+       "[--scenario=FILE|DIR] | --experiment=FILE) --out=DIR "
+       "[--optimizer=cmaes|random] [--budget=N] [--seed=K] "
+       "[--max_deviation=M] [--objective=distance|deviation] [--jobs=N]",
+       "tools/cmd_falsify.cc",
+       "plugins,urdf,package_path,python,out,force,jobs,experiment,scenario,"
+       "robot,controller,estimation,safety_score,human,seed",
+       &run_falsify},
       {"merge", "join the partial results of bis sweep --shard i/N",
        "bis merge SHARD.binpb... --out=FILE.binpb [--force]",
        "tools/cmd_merge.cc", "out,force", &run_merge},

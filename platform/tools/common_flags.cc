@@ -39,3 +39,19 @@ DEFINE_string(scenarios, "",
               "Scenario file or folder to re-simulate traced episodes from "
               "(default: the bundled folder named after the result's "
               "experiment, else the paper's)");
+
+// The world a single configuration runs in (run, falsify).
+DEFINE_string(scenario, "",
+              "Scenario file or folder (default: the bundled smoke set)");
+DEFINE_string(robot, "ball3d", "Robot model plugin");
+DEFINE_string(controller, "none", "Controller plugin");
+DEFINE_string(estimation, "kalman",
+              "What controllers see: kalman (estimates, the paper) or "
+              "ground_truth (the original benchmark)");
+DEFINE_string(safety_score, "bis",
+              "Safety score: bis (approaching frames) or paper");
+DEFINE_string(human, "passive",
+              "Human: passive (replays its recording) or interactive");
+DEFINE_uint64(seed, 1,
+              "Seed (generate: of the set, each scenario derives its own; "
+              "falsify: of the searches, each search derives its own)");

@@ -130,3 +130,11 @@ endif()
 # What controllers are told about the human under estimation and
 # frame_timing (GROUND_TRUTH, BIS_LOOKAHEAD).
 bis_add_host_test(host_bis_semantics_test SOURCES bis_semantics_test.cc)
+
+# bis falsify: the search space, the batched CMA-ES, a closed-form answer,
+# and the command (counterexamples that reproduce, determinism, better than
+# random sampling).
+bis_add_host_test(host_falsify_test SOURCES falsify_search_test.cc
+                  falsify_cli_test.cc
+                  LABELS falsify)
+target_link_libraries(host_falsify_test PRIVATE bis_falsify Pagmo::pagmo)

@@ -1,0 +1,186 @@
+// bis falsify: for one configuration (bis run's flags) or every
+// configuration of an experiment, search each base scenario's first human
+// for a plausible motion that makes the robot collide (docs/worst-case.md);
+// write the result and every counterexample as a scenario file.
+#include <gflags/gflags.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "bis/falsification.pb.h"
+#include "command.h"
+#include "execution.h"
+#include "experiment/experiment_plan.h"
+#include "falsify/search.h"
+#include "io/proto_io.h"
+#include "loader/plugin_registry.h"
+#include "results/fingerprint.h"
+#include "results/provenance.h"
+#include "single_configuration.h"
+#include "summary.h"
+
+DECLARE_string(plugins);
+DECLARE_string(out);
+DECLARE_bool(force);
+DECLARE_int32(jobs);
+DECLARE_string(experiment);
+DEFINE_string(optimizer, "cmaes",
+              "Search: cmaes (pagmo's CMA-ES) or random (uniform sampling of "
+              "the same space, the baseline)");
+DEFINE_uint32(budget, 400,
+              "Episodes per search (rounded down to whole batches of "
+              "--population)");
+DEFINE_double(budget_seconds, 0,
+              "Wall-clock limit per search, 0 for none (a search it ends is "
+              "not reproducible)");
+DECLARE_uint64(seed);
+DEFINE_uint32(population, 16, "Episodes per batch (CMA-ES's lambda), 5+");
+DEFINE_uint32(control_points, 8,
+              "Control points per axis of the human's acceleration offset");
+DEFINE_double(max_deviation, 0,
+              "Keep the human within this distance (m, times length_scale) "
+              "of its recording; 0: no bound");
+DEFINE_string(objective, "distance",
+              "distance (least distance, then most collision frames) or "
+              "deviation (a collision with the least deviation from the "
+              "recording)");
+DEFINE_double(workspace_margin, 2.0,
+              "Margin (m, times length_scale) around the scenario's "
+              "positions and goals that bounds the human");
+DEFINE_uint32(scenario_limit, 0,
+              "Search only the first N scenarios of the set (0: all)");
+
+namespace bis::tools {
+namespace {
+
+void print_search(const bis::v1::Search& s) {
+  const auto& m = s.best_metrics();
+  if (s.found()) {
+    std::printf(
+        "%s on %s: collision after %u of %u episodes (best: %.0f collision "
+        "frames, nearest %.3f m; deviation from the recording <= %.3f m)\n",
+        s.configuration().id().c_str(), s.base_scenario().c_str(),
+        s.evaluations_to_first_collision(), s.evaluations(),
+        m.collision_frames(), m.nearest_distance(), s.robustness_margin());
+  } else {
+    std::printf("%s on %s: no collision in %u episodes (nearest %.3f m)\n",
+                s.configuration().id().c_str(), s.base_scenario().c_str(),
+                s.evaluations(), m.nearest_distance());
+  }
+}
+
+}  // namespace
+
+int run_falsify(const std::vector<std::string>& raw_args) {
+  std::vector<std::string> args = raw_args;
+  const auto params = take_repeated_flag(&args, "param");
+  const auto robot_params = take_repeated_flag(&args, "robot_param");
+  if (!args.empty()) {
+    std::fprintf(stderr, "bis falsify: unexpected argument '%s'\n",
+                 args[0].c_str());
+    return kExitUsage;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    if (FLAGS_out.empty())
+      throw std::invalid_argument("--out: expected the result's folder");
+    if (!FLAGS_experiment.empty() && (!params.empty() || !robot_params.empty()))
+      throw std::invalid_argument(
+          "--param and --robot_param: not with --experiment (its grids give "
+          "the configurations)");
+    host::FalsifySettings settings;
+    settings.optimizer = FLAGS_optimizer;
+    settings.budget = FLAGS_budget;
+    settings.budget_seconds = FLAGS_budget_seconds;
+    settings.seed = FLAGS_seed;
+    settings.population = FLAGS_population;
+    settings.control_points = FLAGS_control_points;
+    settings.max_deviation = FLAGS_max_deviation;
+    settings.objective = FLAGS_objective;
+    settings.workspace_margin = FLAGS_workspace_margin;
+    host::check_settings(settings);
+    const int jobs = jobs_or_cores(FLAGS_jobs);
+    auto registry = host::load_plugins(FLAGS_plugins);
+    host::RunPlan plan =
+        FLAGS_experiment.empty()
+            ? single_configuration_plan(registry, params, robot_params, false)
+            : host::load_experiment(FLAGS_experiment, registry);
+    if (plan.options.trace)
+      throw std::invalid_argument(
+          "--experiment: options.trace is not for falsification (the best "
+          "candidate is traced anyway)");
+    if (FLAGS_scenario_limit > 0 &&
+        plan.scenarios.size() > FLAGS_scenario_limit)
+      plan.scenarios.resize(FLAGS_scenario_limit);
+    for (const auto& s : plan.scenarios) (void)host::first_human(s.scenario);
+
+    const std::filesystem::path out = FLAGS_out;
+    const std::filesystem::path result_path = out / "falsification.binpb";
+    std::error_code ec;
+    if (!FLAGS_force && std::filesystem::exists(
+                            std::filesystem::symlink_status(result_path, ec)))
+      throw host::FileError(result_path.string() +
+                            ": already exists (pass --force to replace it)");
+    std::filesystem::create_directories(out / "counterexamples");
+
+    bis::v1::FalsificationResult result;
+    result.set_schema_version(host::kFalsificationFormatVersion);
+    *result.mutable_options() =
+        host::settings_record(settings, plan.options_message);
+    const size_t searches = plan.configs.size() * plan.scenarios.size();
+    const size_t per_search =
+        settings.budget / settings.population * settings.population;
+    Progress progress("falsify");
+    size_t done_before = 0;
+    const host::ScenarioRules rules{};
+    for (size_t c = 0; c < plan.configs.size(); ++c) {
+      for (const auto& base : plan.scenarios) {
+        auto write = [&](const bis::v1::Scenario& s) {
+          const std::string name = "counterexamples/c" + std::to_string(c) +
+                                   "_" + s.name() + ".binpb";
+          // What bis run will be asked to accept, checked before it is kept.
+          host::validate_scenario(s, out / name, rules);
+          host::write_proto(out / name, s, FLAGS_force);
+          return name;
+        };
+        host::ExecuteOptions exec;
+        exec.jobs = jobs;
+        *result.add_searches() = host::falsify_one(
+            plan, c, base, settings, exec, write, [&](size_t evaluations) {
+              progress.update(done_before + evaluations, searches * per_search);
+            });
+        done_before += per_search;
+      }
+    }
+    progress.finish();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+            .count();
+    bis::v1::ResultFile skeleton = host::result_skeleton(plan);
+    host::fill_provenance(result.mutable_provenance(),
+                          host::plugins_used(registry, skeleton, plan.human),
+                          jobs, command_line(), wall);
+    const host::InputManifest inputs =
+        host::input_manifest(FLAGS_experiment, plan);
+    result.mutable_provenance()->set_input_fingerprint(
+        host::fingerprint_of(inputs));
+    host::store_manifest(inputs, result.mutable_provenance());
+    host::write_proto(result_path, result, FLAGS_force);
+    size_t found = 0;
+    for (const auto& s : result.searches()) {
+      print_search(s);
+      found += s.found();
+    }
+    std::printf(
+        "%zu of %zu searches found a collision in %.2f s; result "
+        "written to %s\n",
+        found, searches, wall, result_path.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bis falsify: %s\n", e.what());
+    return kExitUsage;
+  }
+  return kExitOk;
+}
+
+}  // namespace bis::tools

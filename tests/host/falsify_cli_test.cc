@@ -1,0 +1,153 @@
+// bis falsify as a user runs it: a counterexample is an ordinary scenario
+// that bis run reproduces bit for bit, inside the envelope by an independent
+// recomputation from the file; the same seed gives the same bytes with one
+// and two jobs; bad flags are one line and exit 2 and lose nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "bis/falsification.pb.h"
+#include "bis/result.pb.h"
+#include "io/proto_io.h"
+#include "results/result_format.h"
+#include "support/command.hpp"
+#include "support/text.hpp"
+
+namespace bis::host {
+namespace {
+
+using bis::testing::run_bis;
+using bis::testing::scratch_dir;
+
+// SSA at its defaults on ball3d, whose recorded humans it keeps away from
+// but which a plausible human reaches (docs/worst-case.md's figures).
+const std::string kConfig = "--robot=ball3d --controller=ssa --scenario=" +
+                            std::string(BIS_SOURCE_DIR) +
+                            "/scenarios/smoke/scenario_003.txtpb --seed=5 ";
+
+bis::v1::FalsificationResult read_falsification(const std::string& dir) {
+  bis::v1::FalsificationResult r;
+  read_proto(dir + "/falsification.binpb", &r);
+  return r;
+}
+
+TEST(FalsifyCli, ACounterexampleIsAScenarioThatBisRunReproduces) {
+  const std::string dir = scratch_dir("falsify_cx");
+  const auto r =
+      run_bis("falsify " + kConfig + "--budget=320 --out=" + dir + "/f");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto f = read_falsification(dir + "/f");
+  ASSERT_EQ(f.searches_size(), 1);
+  const auto& s = f.searches(0);
+  ASSERT_TRUE(s.found()) << r.output;
+  ASSERT_GE(s.counterexamples_size(), 1);
+  EXPECT_GT(s.evaluations_to_first_collision(), 0u);
+  EXPECT_LE(s.evaluations_to_first_collision(), s.evaluations());
+  const std::string cx = dir + "/f/" + s.counterexamples(0);
+
+  // Inside the envelope, recomputed from the file alone.
+  bis::v1::Scenario scen;
+  read_proto(cx, &scen);
+  const double dt = scen.frame_period();
+  const bis::v1::Agent* human = nullptr;
+  for (const auto& a : scen.agents())
+    if (a.role() == bis::v1::Agent::HUMAN) human = &a;
+  ASSERT_NE(human, nullptr);
+  ASSERT_EQ(human->recorded_size(), static_cast<int>(scen.frame_count()));
+  for (int t = 0; t + 1 < human->recorded_size(); ++t) {
+    const auto& a = human->recorded(t);
+    const auto& b = human->recorded(t + 1);
+    for (double v : {a.velocity().x(), a.velocity().y(), a.velocity().z()})
+      ASSERT_LE(std::abs(v), 2.0 + 1e-12) << "frame " << t;
+    for (double acc : {(b.velocity().x() - a.velocity().x()) / dt,
+                       (b.velocity().y() - a.velocity().y()) / dt,
+                       (b.velocity().z() - a.velocity().z()) / dt})
+      ASSERT_LE(std::abs(acc), 4.0 * (1 + 1e-9)) << "frame " << t;
+  }
+
+  // bis run on it: the same episode, metric for metric, bit for bit, and
+  // the same frames in contact.
+  const auto run = run_bis(
+      "run --robot=ball3d --controller=ssa --trace "
+      "--scenario=" +
+      cx + " --out=" + dir + "/run.binpb");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  bis::v1::ResultFile result;
+  read_result(dir + "/run.binpb", &result);
+  ASSERT_EQ(result.episodes_size(), 1);
+  const auto& e = result.episodes(0);
+  EXPECT_EQ(e.metrics().SerializeAsString(),
+            s.best_metrics().SerializeAsString());
+  EXPECT_GT(e.metrics().collision_frames(), 0);
+  std::vector<uint32_t> frames;
+  for (int t = 0; t < e.trace().distance_size(); ++t)
+    if (e.trace().distance(t) < 1.0) frames.push_back(t);
+  EXPECT_EQ(frames, std::vector<uint32_t>(s.collision_frames().begin(),
+                                          s.collision_frames().end()));
+}
+
+TEST(FalsifyCli, TheSameSeedGivesTheSameBytesWithOneAndTwoJobs) {
+  const std::string dir = scratch_dir("falsify_jobs");
+  for (int jobs : {1, 2}) {
+    const auto r = run_bis("falsify " + kConfig +
+                           "--budget=96 --jobs=" + std::to_string(jobs) +
+                           " --out=" + dir + "/j" + std::to_string(jobs));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  auto a = read_falsification(dir + "/j1");
+  auto b = read_falsification(dir + "/j2");
+  a.clear_provenance();
+  b.clear_provenance();
+  EXPECT_EQ(serialize_deterministic(a), serialize_deterministic(b));
+  ASSERT_EQ(a.searches(0).counterexamples_size(),
+            b.searches(0).counterexamples_size());
+  for (const auto& name : a.searches(0).counterexamples())
+    EXPECT_EQ(bis::testing::read_file(dir + "/j1/" + name),
+              bis::testing::read_file(dir + "/j2/" + name));
+  // Another seed searches elsewhere.
+  const auto r = run_bis("falsify " + kConfig +
+                         "--budget=96 --seed=6 --out=" + dir + "/s4");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto c = read_falsification(dir + "/s4");
+  c.clear_provenance();
+  EXPECT_NE(serialize_deterministic(a), serialize_deterministic(c));
+}
+
+TEST(FalsifyCli, BadRequestsAreOneLineAndLoseNothing) {
+  const std::string dir = scratch_dir("falsify_bad");
+  struct Case {
+    std::string flags, message;
+  } cases[] = {
+      {"--optimizer=annealing",
+       "bis falsify: --optimizer: expected cmaes or random, got 'annealing'"},
+      {"--budget=3",
+       "bis falsify: --budget: expected at least --population (16) and at "
+       "most 100000000, got 3"},
+      {"--objective=speed",
+       "bis falsify: --objective: expected distance or deviation, got "
+       "'speed'"},
+      {"--population=4",
+       "bis falsify: --population: expected 5 to 10000, got 4"},
+  };
+  for (const auto& c : cases) {
+    const auto r = run_bis("falsify " + kConfig + c.flags + " --out=" + dir);
+    EXPECT_EQ(r.exit_code, 2) << c.flags;
+    EXPECT_EQ(r.output, c.message + "\n") << c.flags;
+  }
+  // An existing result is not replaced without --force.
+  ASSERT_EQ(
+      run_bis("falsify " + kConfig + "--budget=32 --out=" + dir).exit_code, 0);
+  const std::string before =
+      bis::testing::read_file(dir + "/falsification.binpb");
+  const auto again = run_bis("falsify " + kConfig + "--budget=48 --out=" + dir);
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.output.find("falsification.binpb: already exists (pass "
+                              "--force to replace it)"),
+            std::string::npos)
+      << again.output;
+  EXPECT_EQ(bis::testing::read_file(dir + "/falsification.binpb"), before);
+}
+
+}  // namespace
+}  // namespace bis::host
