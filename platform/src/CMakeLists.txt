@@ -108,6 +108,7 @@ endif()
 # tests link pagmo (and its TBB).
 add_library(bis_falsify STATIC
   falsify/cmaes_batches.cc
+  falsify/falsification_join.cc
   falsify/human_motion.cc
   falsify/search.cc)
 target_link_libraries(bis_falsify PUBLIC bis_host PRIVATE Pagmo::pagmo)

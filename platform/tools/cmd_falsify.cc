@@ -12,11 +12,14 @@
 #include "command.h"
 #include "execution.h"
 #include "experiment/experiment_plan.h"
+#include "falsify/falsification_join.h"
 #include "falsify/search.h"
 #include "io/proto_io.h"
+#include "io/safe_file.h"
 #include "loader/plugin_registry.h"
 #include "results/fingerprint.h"
 #include "results/provenance.h"
+#include "run/shard.h"
 #include "single_configuration.h"
 #include "summary.h"
 
@@ -50,6 +53,10 @@ DEFINE_double(workspace_margin, 2.0,
               "positions and goals that bounds the human");
 DEFINE_uint32(scenario_limit, 0,
               "Search only the first N scenarios of the set (0: all)");
+DECLARE_string(shard);
+DEFINE_string(join, "",
+              "Comma-separated folders of the shards of one run (--shard): "
+              "join them into --out");
 
 namespace bis::tools {
 namespace {
@@ -70,6 +77,58 @@ void print_search(const bis::v1::Search& s) {
   }
 }
 
+// The output folder: refuses to replace a result without --force.
+std::filesystem::path prepare_out() {
+  if (FLAGS_out.empty())
+    throw std::invalid_argument("--out: expected the result's folder");
+  const std::filesystem::path out = FLAGS_out;
+  std::error_code ec;
+  if (!FLAGS_force && std::filesystem::exists(std::filesystem::symlink_status(
+                          out / "falsification.binpb", ec)))
+    throw host::FileError((out / "falsification.binpb").string() +
+                          ": already exists (pass --force to replace it)");
+  std::filesystem::create_directories(out / "counterexamples");
+  return out;
+}
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> parts;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = text.find(',', start);
+    const size_t end = comma == std::string::npos ? text.size() : comma;
+    if (end > start) parts.push_back(text.substr(start, end - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return parts;
+}
+
+// bis falsify --join: the shards' results and counterexamples into --out.
+int join(const std::vector<std::string>& dirs) {
+  std::vector<host::NamedFalsification> shards;
+  for (const auto& d : dirs) {
+    bis::v1::FalsificationResult r;
+    host::read_proto(std::filesystem::path(d) / "falsification.binpb", &r);
+    shards.emplace_back(d, std::move(r));
+  }
+  const bis::v1::FalsificationResult joined = host::join_falsifications(shards);
+  const std::filesystem::path out = prepare_out();
+  for (const auto& [dir, part] : shards)
+    for (const auto& s : part.searches())
+      for (const auto& name : s.counterexamples()) {
+        const std::filesystem::path from = std::filesystem::path(dir) / name;
+        host::write_file_atomic(
+            out / name, host::read_file_bounded(from, host::kMaxInputBytes),
+            FLAGS_force);
+      }
+  host::write_proto(out / "falsification.binpb", joined, FLAGS_force);
+  std::printf("%d searches of %zu shards joined into %s\n",
+              joined.searches_size(), shards.size(),
+              (out / "falsification.binpb").c_str());
+  return kExitOk;
+}
+
 }  // namespace
 
 int run_falsify(const std::vector<std::string>& raw_args) {
@@ -83,6 +142,7 @@ int run_falsify(const std::vector<std::string>& raw_args) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   try {
+    if (!FLAGS_join.empty()) return join(split_list(FLAGS_join));
     if (FLAGS_out.empty())
       throw std::invalid_argument("--out: expected the result's folder");
     if (!FLAGS_experiment.empty() && (!params.empty() || !robot_params.empty()))
@@ -115,27 +175,29 @@ int run_falsify(const std::vector<std::string>& raw_args) {
       plan.scenarios.resize(FLAGS_scenario_limit);
     for (const auto& s : plan.scenarios) (void)host::first_human(s.scenario);
 
-    const std::filesystem::path out = FLAGS_out;
+    host::ShardSpec shard;
+    if (!FLAGS_shard.empty()) shard = host::parse_shard(FLAGS_shard, "--shard");
+    const std::filesystem::path out = prepare_out();
     const std::filesystem::path result_path = out / "falsification.binpb";
-    std::error_code ec;
-    if (!FLAGS_force && std::filesystem::exists(
-                            std::filesystem::symlink_status(result_path, ec)))
-      throw host::FileError(result_path.string() +
-                            ": already exists (pass --force to replace it)");
-    std::filesystem::create_directories(out / "counterexamples");
 
     bis::v1::FalsificationResult result;
     result.set_schema_version(host::kFalsificationFormatVersion);
     *result.mutable_options() =
         host::settings_record(settings, plan.options_message);
-    const size_t searches = plan.configs.size() * plan.scenarios.size();
+    const size_t total = plan.configs.size() * plan.scenarios.size();
+    result.set_total_searches(static_cast<uint32_t>(total));
+    if (!FLAGS_shard.empty()) result.set_shard(host::shard_name(shard));
+    const std::vector<size_t> mine = host::shard_indices(total, shard);
+    const size_t searches = mine.size();
     const size_t per_search =
         settings.budget / settings.population * settings.population;
     Progress progress("falsify");
     size_t done_before = 0;
     const host::ScenarioRules rules{};
-    for (size_t c = 0; c < plan.configs.size(); ++c) {
-      for (const auto& base : plan.scenarios) {
+    for (const size_t k : mine) {
+      const size_t c = k / plan.scenarios.size();
+      const auto& base = plan.scenarios[k % plan.scenarios.size()];
+      {
         auto write = [&](const bis::v1::Scenario& s) {
           const std::string name = "counterexamples/c" + std::to_string(c) +
                                    "_" + s.name() + ".binpb";
@@ -146,10 +208,12 @@ int run_falsify(const std::vector<std::string>& raw_args) {
         };
         host::ExecuteOptions exec;
         exec.jobs = jobs;
-        *result.add_searches() = host::falsify_one(
+        auto* search = result.add_searches();
+        *search = host::falsify_one(
             plan, c, base, settings, exec, write, [&](size_t evaluations) {
               progress.update(done_before + evaluations, searches * per_search);
             });
+        search->set_search_index(static_cast<uint32_t>(k));
         done_before += per_search;
       }
     }

@@ -31,10 +31,7 @@ DEFINE_bool(resume, false,
             "Finish an interrupted sweep from its journal (OUT.journal): only "
             "the episodes it lacks are run; the result equals an "
             "uninterrupted run");
-DEFINE_string(shard, "",
-              "Run only part i of N of the sweep (i/N, 0 <= i < N: every "
-              "N-th episode from the i-th) and write a partial result; "
-              "bis merge joins the N parts into the complete result");
+DECLARE_string(shard);
 
 namespace bis::tools {
 namespace {

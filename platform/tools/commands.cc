@@ -31,17 +31,18 @@ const std::vector<Command>& commands() {
        "mpirun -np N bis sweep ... in a build with BIS_WITH_MPI",
        "tools/cmd_sweep.cc",
        "plugins,urdf,package_path,python,out,force,jobs,experiment,isolate,"
-       "episode_timeout",
+       "episode_timeout,shard",
        &run_sweep},
       {"falsify",
        "search for a plausible human that makes a configuration collide",
        "bis falsify (--robot=NAME --controller=NAME [--param name=value ...] "
        "[--scenario=FILE|DIR] | --experiment=FILE) --out=DIR "
        "[--optimizer=cmaes|random] [--budget=N] [--seed=K] "
-       "[--max_deviation=M] [--objective=distance|deviation] [--jobs=N]",
+       "[--max_deviation=M] [--objective=distance|deviation] [--jobs=N] "
+       "[--shard=i/N]; bis falsify --join=DIR,DIR,... --out=DIR",
        "tools/cmd_falsify.cc",
        "plugins,urdf,package_path,python,out,force,jobs,experiment,scenario,"
-       "robot,controller,estimation,safety_score,human,seed",
+       "robot,controller,estimation,safety_score,human,seed,shard",
        &run_falsify},
       {"merge", "join the partial results of bis sweep --shard i/N",
        "bis merge SHARD.binpb... --out=FILE.binpb [--force]",

@@ -55,3 +55,7 @@ DEFINE_string(human, "passive",
 DEFINE_uint64(seed, 1,
               "Seed (generate: of the set, each scenario derives its own; "
               "falsify: of the searches, each search derives its own)");
+DEFINE_string(shard, "",
+              "Run only part i of N (i/N, 0 <= i < N: every N-th episode, or "
+              "falsify: search, from the i-th) and write a partial result; "
+              "bis merge (falsify: --join) joins the N parts");

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "bis/falsification.pb.h"
 #include "bis/result.pb.h"
@@ -112,6 +113,57 @@ TEST(FalsifyCli, TheSameSeedGivesTheSameBytesWithOneAndTwoJobs) {
   auto c = read_falsification(dir + "/s4");
   c.clear_provenance();
   EXPECT_NE(serialize_deterministic(a), serialize_deterministic(c));
+}
+
+TEST(FalsifyCli, ShardsJoinIntoTheWholeRunByteForByte) {
+  const std::string dir = scratch_dir("falsify_shards");
+  {
+    std::ofstream e(dir + "/x.experiment");
+    e << "name: \"x\"\nscenarios: \"" << BIS_SOURCE_DIR
+      << "/scenarios/smoke\"\nrobots { plugin: \"ball3d\" }\n"
+         "controllers { plugin: \"ssa\" }\ncontrollers { plugin: \"pfm\" }\n";
+  }
+  const std::string common = "falsify --experiment=" + dir +
+                             "/x.experiment --scenario_limit=2 --budget=48 ";
+  ASSERT_EQ(run_bis(common + "--out=" + dir + "/all").exit_code, 0);
+  for (int i = 0; i < 2; ++i)
+    ASSERT_EQ(run_bis(common + "--jobs=1 --shard=" + std::to_string(i) +
+                      "/2 --out=" + dir + "/s" + std::to_string(i))
+                  .exit_code,
+              0);
+  const auto joined = run_bis("falsify --join=" + dir + "/s1," + dir +
+                              "/s0 --out=" + dir + "/joined");
+  ASSERT_EQ(joined.exit_code, 0) << joined.output;
+  auto whole = read_falsification(dir + "/all");
+  auto parts = read_falsification(dir + "/joined");
+  EXPECT_EQ(whole.total_searches(), 4u);
+  whole.clear_provenance();
+  parts.clear_provenance();
+  EXPECT_EQ(serialize_deterministic(whole), serialize_deterministic(parts));
+  int files = 0;
+  for (const auto& s : whole.searches())
+    for (const auto& name : s.counterexamples()) {
+      ++files;
+      EXPECT_EQ(bis::testing::read_file(dir + "/all/" + name),
+                bis::testing::read_file(dir + "/joined/" + name));
+    }
+  EXPECT_GT(files, 0);
+  // A shard missing, or one of another run, is refused naming it.
+  const auto missing =
+      run_bis("falsify --join=" + dir + "/s0 --out=" + dir + "/j2");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.output.find("--join: search 1 of 4 is in no shard given"),
+            std::string::npos)
+      << missing.output;
+  ASSERT_EQ(run_bis(common + "--seed=9 --shard=1/2 --out=" + dir + "/other")
+                .exit_code,
+            0);
+  const auto other = run_bis("falsify --join=" + dir + "/s0," + dir +
+                             "/other --out=" + dir + "/j3");
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.output.find(dir + "/other: options: other search options"),
+            std::string::npos)
+      << other.output;
 }
 
 TEST(FalsifyCli, BadRequestsAreOneLineAndLoseNothing) {
