@@ -26,6 +26,7 @@ add_library(bis_host STATIC
   analysis/track_report.cc
   analysis/uncertainty.cc
   analysis/uncertainty_samples.cc
+  analysis/worst_case.cc
   analysis/equal_safety.cc
   analysis/equal_safety_report.cc
   analysis/resampling.cc

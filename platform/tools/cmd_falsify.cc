@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "analysis/worst_case.h"
 #include "bis/falsification.pb.h"
 #include "command.h"
 #include "execution.h"
@@ -236,6 +237,9 @@ int run_falsify(const std::vector<std::string>& raw_args) {
       print_search(s);
       found += s.found();
     }
+    std::printf("\n%s\n",
+                host::worst_case_markdown(result, host::worst_case_rows(result))
+                    .c_str());
     std::printf(
         "%zu of %zu searches found a collision in %.2f s; result "
         "written to %s\n",

@@ -12,6 +12,7 @@
 #include <pagmo/problem.hpp>
 #include <random>
 
+#include "analysis/worst_case.h"
 #include "falsify/cmaes_batches.h"
 #include "falsify/human_motion.h"
 #include "falsify/search.h"
@@ -286,6 +287,57 @@ TEST_F(FalsifyWorld, CmaesBeatsRandomSamplingOfTheSameSpace) {
       "collisions found: cmaes %d, random %d of %d\n",
       mean, upper, found_cmaes, found_random, seeds);
   EXPECT_GE(found_cmaes, found_random);
+}
+
+}  // namespace
+}  // namespace bis::host
+
+namespace bis::host {
+namespace {
+
+TEST(WorstCase, WilsonIntervalsMatchTheirClosedForms) {
+  // Published values of the 95% Wilson score interval.
+  const Proportion none = wilson_interval(0, 10);
+  EXPECT_NEAR(none.low, 0.0, 1e-12);
+  EXPECT_NEAR(none.high, 0.2775, 5e-5);
+  const Proportion half = wilson_interval(5, 10);
+  EXPECT_NEAR(half.low, 0.2366, 5e-5);
+  EXPECT_NEAR(half.high, 0.7634, 5e-5);
+  const Proportion all = wilson_interval(20, 20);
+  EXPECT_NEAR(all.low, 0.8389, 5e-5);
+  EXPECT_NEAR(all.high, 1.0, 1e-12);
+}
+
+TEST(WorstCase, RowsCountSearchesPerModelAndMethod) {
+  bis::v1::FalsificationResult r;
+  auto add = [&](const std::string& robot, const std::string& method,
+                 bool found, double margin, double nearest) {
+    auto* s = r.add_searches();
+    s->mutable_configuration()->set_robot(robot);
+    s->mutable_configuration()->set_controller_label(method);
+    s->mutable_configuration()->set_id(robot + "/" + method);
+    s->set_found(found);
+    s->set_robustness_margin(margin);
+    s->set_evaluations_to_first_collision(found ? 10 : 0);
+    s->mutable_best_metrics()->set_nearest_distance(nearest);
+  };
+  add("ball3d", "ssa", true, 3.0, 0.5);
+  add("ball3d", "ssa", false, 0, 1.5);
+  add("ball3d", "ssa", true, 1.0, 0.7);
+  add("ball3d", "pfm", false, 0, 2.0);
+  const auto rows = worst_case_rows(r);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].method, "ssa");
+  EXPECT_EQ(rows[0].searches, 3);
+  EXPECT_EQ(rows[0].found, 2);
+  EXPECT_DOUBLE_EQ(rows[0].margin_median, 2.0);
+  EXPECT_GE(rows[0].margin_low, 1.0);
+  EXPECT_LE(rows[0].margin_high, 3.0);
+  EXPECT_DOUBLE_EQ(rows[0].nearest, 0.5);
+  EXPECT_DOUBLE_EQ(rows[1].p_found.value, 0.0);
+  EXPECT_TRUE(std::isnan(rows[1].margin_median));
+  EXPECT_NE(worst_case_markdown(r, rows).find("| ball3d | pfm | 1 | 0 | 0.00"),
+            std::string::npos);
 }
 
 }  // namespace
