@@ -3,6 +3,7 @@ bis_add_gtest(robots_conformance_test SOURCES
   conformance_test.cc
   model_values_test.cc
   heuristic_human_test.cc
+  attacker_test.cc
   create_errors_test.cc)
 # scara's reproduction of BIS v1.0's SCARA velocity (bis_velocity_quirk).
 bis_add_gtest(robots_bis_quirks_test SOURCES scara_bis_velocity_test.cc)
