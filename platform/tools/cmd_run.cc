@@ -34,7 +34,12 @@ DEFINE_string(estimation, "kalman",
 DEFINE_string(safety_score, "bis",
               "Safety score: bis (approaching frames) or paper");
 DEFINE_string(human, "passive",
-              "Human: passive (replays its recording) or interactive");
+              "Human: passive (replays its recording), interactive (its "
+              "policy kept safe by SSA) or adversarial (its policy's command "
+              "within the plausibility envelope, no avoidance)");
+DEFINE_string(human_policy, "",
+              "Agent plugin of the humans that act (default heuristic_human); "
+              "its parameters by --human_param name=value (repeatable)");
 
 namespace bis::tools {
 
@@ -42,6 +47,7 @@ int run_run(const std::vector<std::string>& raw_args) {
   std::vector<std::string> args = raw_args;
   const auto params = take_repeated_flag(&args, "param");
   const auto robot_params = take_repeated_flag(&args, "robot_param");
+  const auto human_params = take_repeated_flag(&args, "human_param");
   if (!args.empty()) {
     std::fprintf(stderr, "bis run: unexpected argument '%s'\n",
                  args[0].c_str());
@@ -60,6 +66,7 @@ int run_run(const std::vector<std::string>& raw_args) {
     bis::v1::Options options =
         parse_run_options(FLAGS_estimation, FLAGS_safety_score, FLAGS_human);
     options.set_trace(FLAGS_trace);
+    set_human_policy(FLAGS_human_policy, human_params, &options);
     host::set_options(&plan, options);
     host::ConfigSpec config;
     config.robot = &registry.get(FLAGS_robot, BIS_KIND_ROBOT);
@@ -83,8 +90,13 @@ int run_run(const std::vector<std::string>& raw_args) {
                .lookahead = plan.options.bis_lookahead});
     // After the scenarios: they may ask for interactive humans with
     // --human=passive.
-    if (host::needs_human_agents(plan))
-      plan.human = host::default_human(registry);
+    if (host::needs_human_agents(plan)) {
+      plan.human = host::human_agent(registry, options, "--human_policy");
+    } else if (options.has_human_policy()) {
+      throw std::invalid_argument(
+          "--human_policy: expected --human=interactive or adversarial (or "
+          "a scenario whose humans act); no human would use it");
+    }
     plan.experiment = "run";
     std::error_code ec;
     if (!FLAGS_force && std::filesystem::exists(FLAGS_out, ec))

@@ -2,8 +2,10 @@
 #ifndef BIS_TOOLS_RUN_OPTIONS_H_
 #define BIS_TOOLS_RUN_OPTIONS_H_
 
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "bis/experiment.pb.h"
 
@@ -37,11 +39,49 @@ inline bis::v1::Options parse_run_options(const std::string& estimation,
     o.set_human_mode(bis::v1::Options::PASSIVE);
   } else if (human == "interactive") {
     o.set_human_mode(bis::v1::Options::INTERACTIVE);
+  } else if (human == "adversarial") {
+    o.set_human_mode(bis::v1::Options::ADVERSARIAL);
   } else {
     throw std::invalid_argument(
-        "--human: expected passive or interactive, got '" + human + "'");
+        "--human: expected passive, interactive or adversarial, got '" + human +
+        "'");
   }
   return o;
+}
+
+/// Sets options->human_policy from --human_policy and its --human_param
+/// "name=value" texts (each one value); nothing when the policy is empty
+/// and no parameter is given. Throws std::invalid_argument naming the flag.
+inline void set_human_policy(const std::string& policy,
+                             const std::vector<std::string>& params,
+                             bis::v1::Options* options) {
+  if (policy.empty()) {
+    if (!params.empty())
+      throw std::invalid_argument(
+          "--human_param: expected --human_policy (the agent plugin the "
+          "parameter is for)");
+    return;
+  }
+  bis::v1::PluginGrid* g = options->mutable_human_policy();
+  g->set_plugin(policy);
+  for (const std::string& text : params) {
+    const size_t eq = text.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw std::invalid_argument("--human_param: expected name=value, got '" +
+                                  text + "'");
+    bis::v1::ParamAxis* axis = g->add_grid();
+    axis->set_name(text.substr(0, eq));
+    // The text as a choice when it is not a number; the plugin's
+    // declaration decides which it must be when the policy is resolved.
+    const std::string value = text.substr(eq + 1);
+    char* end = nullptr;
+    const double number = std::strtod(value.c_str(), &end);
+    if (!value.empty() && end == value.c_str() + value.size()) {
+      axis->add_values(number);
+    } else {
+      axis->add_choices(value);
+    }
+  }
 }
 
 }  // namespace bis::tools

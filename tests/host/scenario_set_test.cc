@@ -254,8 +254,8 @@ TEST(ScenarioValidation, AHumansBehaviourIsOneItKnows) {
   const std::string text =
       std::string(kHead) + human("h0", 0, 2, "behaviour: 7");
   EXPECT_EQ(error_of(parse(text)),
-            "s.txtpb: agents[1].behaviour: expected REPLAYED or INTERACTIVE "
-            "(or unset), got 7");
+            "s.txtpb: agents[1].behaviour: expected REPLAYED, INTERACTIVE or "
+            "ADVERSARIAL (or unset), got 7");
 }
 
 // Whether a plan loads the interactive human's plugins.

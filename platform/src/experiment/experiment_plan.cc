@@ -219,7 +219,15 @@ RunPlan plan_experiment(const bis::v1::Experiment& e,
                             .lookahead = plan.options.bis_lookahead});
   // After the scenarios: they may ask for interactive humans in a passive
   // experiment.
-  if (needs_human_agents(plan)) plan.human = default_human(registry);
+  if (needs_human_agents(plan)) {
+    plan.human =
+        human_agent(registry, e.options(), file + ": options.human_policy");
+  } else if (e.options().has_human_policy()) {
+    throw FileError(file +
+                    ": options.human_policy: expected human_mode INTERACTIVE "
+                    "or ADVERSARIAL or a scenario whose humans act (no human "
+                    "of this experiment would use the policy)");
+  }
   return plan;
 }
 

@@ -241,7 +241,7 @@ bis::v1::Episode resimulate(const bis::v1::ResultFile& result,
   bis::v1::Options options = result.options();
   options.set_trace(true);
   set_options(&plan, options);
-  if (needs_human_agents(plan)) plan.human = default_human(registry);
+  if (needs_human_agents(plan)) plan.human = human_agent(registry, options);
   plan.experiment = result.experiment();
   bis::v1::ResultFile one = execute(plan, 1, nullptr);
   bis::v1::Episode episode = std::move(*one.mutable_episodes(0));

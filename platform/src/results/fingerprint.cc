@@ -84,6 +84,11 @@ InputManifest input_manifest(const std::filesystem::path& experiment,
     for (const DataFile& f : p->data_files)
       out.push_back({who + " data " + f.path, f.content_hash});
   }
+  // The policy's parameters too (its library is among the plugins above);
+  // only when the options name one, so that other manifests stay as they
+  // were.
+  if (plan.options_message.has_human_policy())
+    out.push_back({"human policy", human_policy_id(plan.human)});
   for (const auto& [name, file] : system_libraries())
     out.push_back({"system library " + name, file});
   return out;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "io/result_format_version.h"
+#include "loader/nearest_name.h"
 #include "sim/random_stream.h"
 
 namespace bis::host {
@@ -162,12 +163,50 @@ HumanAgent default_human(const PluginRegistry& registry) {
   return h;
 }
 
+HumanAgent human_agent(const PluginRegistry& registry,
+                       const bis::v1::Options& options,
+                       const std::string& where) {
+  HumanAgent h = default_human(registry);
+  if (!options.has_human_policy()) return h;
+  const bis::v1::PluginGrid& g = options.human_policy();
+  try {
+    h.policy = &registry.get(g.plugin(), BIS_KIND_AGENT);
+  } catch (const LoadError& err) {
+    throw LoadError(where + ".plugin: " + err.what());
+  }
+  std::vector<std::pair<std::string, std::string>> given;
+  for (int a = 0; a < g.grid_size(); ++a) {
+    const auto& axis = g.grid(a);
+    const int n = axis.values_size() + axis.choices_size();
+    if (n != 1)
+      throw ParamError(where + ".grid[" + std::to_string(a) + "] ('" +
+                       printable(axis.name()) +
+                       "'): expected exactly one value or choice (the "
+                       "human's policy is one point), got " +
+                       std::to_string(n));
+    given.emplace_back(axis.name(), axis.values_size() == 1
+                                        ? format_number(axis.values(0))
+                                        : axis.choices(0));
+  }
+  h.policy_params = resolve_params(*h.policy, given, where);
+  return h;
+}
+
+std::string human_policy_id(const HumanAgent& human) {
+  if (human.policy == nullptr) return "";
+  std::string id(human.policy->name());
+  if (human.policy_params.size() > 0)
+    id += "{" + human.policy_params.to_string() + "}";
+  return id;
+}
+
 bool needs_human_agents(const RunPlan& plan) {
   if (plan.options.interactive) return true;
   for (const auto& s : plan.scenarios) {
     for (const auto& a : s.scenario.agents()) {
       if (a.role() == bis::v1::Agent::HUMAN &&
-          a.behaviour() == bis::v1::Agent::INTERACTIVE)
+          (a.behaviour() == bis::v1::Agent::INTERACTIVE ||
+           a.behaviour() == bis::v1::Agent::ADVERSARIAL))
         return true;
     }
   }

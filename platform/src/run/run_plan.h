@@ -119,6 +119,19 @@ void compute_aggregates(bis::v1::ResultFile* result);
 /// k 1).
 HumanAgent default_human(const PluginRegistry& registry);
 
+/// The human agent of `options`: default_human with, when
+/// options.human_policy names one, that agent plugin and its parameters
+/// (one value per grid axis). Throws LoadError or ParamError naming `where`
+/// and the field for an unknown plugin or a bad parameter.
+HumanAgent human_agent(const PluginRegistry& registry,
+                       const bis::v1::Options& options,
+                       const std::string& where = "options.human_policy");
+
+/// The policy of a human agent as "name{param=value,...}" (parameters given
+/// explicitly, in declaration order), e.g. "attacker{gain=5}"; empty
+/// without a policy.
+std::string human_policy_id(const HumanAgent& human);
+
 /// Whether a plan's episodes need the interactive human's plugins
 /// (default_human): its options are INTERACTIVE, or one of its scenarios
 /// has a HUMAN whose behaviour is INTERACTIVE. Only then does a plan load

@@ -414,7 +414,8 @@ int worker_main(const std::string& plugins, const LibraryConfig& config,
       if (!read_frame(in_fd, &blob) || !s.scenario.ParseFromString(blob))
         throw std::runtime_error("malformed plan");
     }
-    if (needs_human_agents(plan)) plan.human = default_human(registry);
+    if (needs_human_agents(plan))
+      plan.human = human_agent(registry, skeleton.options());
     InputManifest expected;
     if (!read_frame(in_fd, &blob) || !parse_manifest(blob, &expected))
       throw std::runtime_error("malformed plan");

@@ -138,12 +138,15 @@ void validate_scenario(const bis::v1::Scenario& s,
     }
     if (a.role() == Agent::HUMAN) {
       ++humans;
-      expect(a.behaviour() == Agent::BEHAVIOUR_UNSPECIFIED ||
-                 a.behaviour() == Agent::REPLAYED ||
-                 a.behaviour() == Agent::INTERACTIVE,
-             path, where + ".behaviour",
-             "REPLAYED or INTERACTIVE (or unset), got " + behaviour);
+      expect(
+          a.behaviour() == Agent::BEHAVIOUR_UNSPECIFIED ||
+              a.behaviour() == Agent::REPLAYED ||
+              a.behaviour() == Agent::INTERACTIVE ||
+              a.behaviour() == Agent::ADVERSARIAL,
+          path, where + ".behaviour",
+          "REPLAYED, INTERACTIVE or ADVERSARIAL (or unset), got " + behaviour);
       const bool interactive = a.behaviour() == Agent::INTERACTIVE ||
+                               a.behaviour() == Agent::ADVERSARIAL ||
                                (a.behaviour() == Agent::BEHAVIOUR_UNSPECIFIED &&
                                 rules.default_interactive);
       expect(!(interactive && rules.lookahead), path, where + ".behaviour",

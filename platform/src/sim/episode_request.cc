@@ -36,7 +36,9 @@ EpisodeOptions episode_options(const bis::v1::Options& options) {
   EpisodeOptions out;
   out.ground_truth = options.estimation() == bis::v1::Options::GROUND_TRUTH;
   out.paper_safety = options.safety_score() == bis::v1::Options::PAPER;
-  out.interactive = options.human_mode() == bis::v1::Options::INTERACTIVE;
+  out.adversarial = options.human_mode() == bis::v1::Options::ADVERSARIAL;
+  out.interactive =
+      options.human_mode() == bis::v1::Options::INTERACTIVE || out.adversarial;
   out.bis_lookahead = options.frame_timing() == bis::v1::Options::BIS_LOOKAHEAD;
   out.trace = options.trace();
   check_options(out);

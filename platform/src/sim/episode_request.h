@@ -52,6 +52,10 @@ struct EpisodeOptions {
   /// (MetricOptions).
   double safe_distance = 1.0;
   double score_distance = 2.0;
+  /// Options.human_mode ADVERSARIAL: the humans that act (`interactive` is
+  /// set too) apply their policy's command clipped to the plausibility
+  /// envelope, without the avoidance controller or control noise.
+  bool adversarial = false;
 };
 
 /// `options` for an episode in `scenario`: the benchmark's own lengths
@@ -66,7 +70,8 @@ EpisodeOptions scaled_for(const bis::v1::Scenario& scenario,
 
 /// The plugins an interactive human is made of: a ball model, its policy
 /// and its safety controller (docs/original-semantics.md, "The interactive
-/// human": SSA with d_min 1, k 1).
+/// human": SSA with d_min 1, k 1). An adversarial human uses the model and
+/// the policy only.
 struct HumanAgent {
   const Plugin* planar_model = nullptr;   // for robots with workspace_dim 2
   const Plugin* spatial_model = nullptr;  // for robots with workspace_dim 3

@@ -4,6 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "bis/envelope.hpp"
 #include "loader/instances.h"
 #include "sim/control_call.h"
 #include "sim/kalman_filter.h"
@@ -166,16 +167,21 @@ class ReplayedHuman : public Human {
 };
 
 // An interactive human: a ball agent with its policy and its own safety
-// controller, avoiding the robot, the other humans and the obstacles.
+// controller, avoiding the robot, the other humans and the obstacles. An
+// adversarial one applies its policy's command clipped to the plausibility
+// envelope instead, with neither the controller nor control noise, so that
+// its motion stays inside the envelope exactly.
 class InteractiveHuman : public Human {
  public:
   InteractiveHuman(const bis::v1::Agent& agent, int index, const EntitySetup& s,
-                   RandomStream* rng)
-      : Human(agent, index, EntityResult::INTERACTIVE_HUMAN, s, rng) {
+                   RandomStream* rng, bool adversarial)
+      : Human(agent, index, EntityResult::INTERACTIVE_HUMAN, s, rng),
+        adversarial_(adversarial) {
     const HumanAgent& plugins = s.request->human;
     const Plugin* model =
         planar_ ? plugins.planar_model : plugins.spatial_model;
-    if (model == nullptr || !plugins.policy || !plugins.controller)
+    if (model == nullptr || !plugins.policy ||
+        (!adversarial_ && !plugins.controller))
       throw std::invalid_argument("interactive mode needs a human agent");
     if (opt_.bis_lookahead)
       throw std::invalid_argument(
@@ -186,8 +192,9 @@ class InteractiveHuman : public Human {
     ParamSet params;
     if (agent.radius() > 0) params.add({"radius", agent.radius(), ""});
     human_ = std::make_unique<SimAgent>(*model, params, dt_);
-    safety_ = std::make_unique<Controller>(*plugins.controller,
-                                           plugins.controller_params);
+    if (!adversarial_)
+      safety_ = std::make_unique<Controller>(*plugins.controller,
+                                             plugins.controller_params);
     policy_ =
         std::make_unique<AgentPolicy>(*plugins.policy, plugins.policy_params);
     VecN hx = VecN::Zero(human_->state_dim());
@@ -311,6 +318,15 @@ class InteractiveHuman : public Human {
     ain.neighbours = neighbours_.empty() ? nullptr : neighbours_.data();
     double accel[3] = {0, 0, 0};
     policy_->act(ain, accel);
+    if (adversarial_) {
+      const Vec3 a =
+          clip_to_envelope(Vec3(accel[0], accel[1], accel[2]), truth_.velocity,
+                           dt_, robot_truth.length_scale, dim);
+      u_ = VecN::Zero(human_->control_dim());
+      for (int i = 0; i < human_->control_dim() && i < 3; ++i) u_[i] = a[i];
+      u_ = human_->clip_control(u_);
+      return;
+    }
     call_.u0 = VecN::Zero(human_->control_dim());
     for (int i = 0; i < human_->control_dim() && i < 3; ++i)
       call_.u0[i] = accel[i];
@@ -322,15 +338,16 @@ class InteractiveHuman : public Human {
   }
 
   void apply() override {
-    human_->apply(u_, *rng_, sigma_u_);
+    human_->apply(u_, *rng_, adversarial_ ? 0.0 : sigma_u_);
     last_command_ = Vec3::Zero();
     for (int i = 0; i < human_->control_dim() && i < 3; ++i)
       last_command_[i] = u_[i];
   }
 
  private:
+  bool adversarial_;
   std::unique_ptr<SimAgent> human_;
-  std::unique_ptr<Controller> safety_;
+  std::unique_ptr<Controller> safety_;  // none when adversarial
   std::unique_ptr<AgentPolicy> policy_;
   int self_ = 0;
   std::vector<int> slots_, order_;
@@ -452,9 +469,22 @@ bool is_interactive(const bis::v1::Agent& agent,
     case bis::v1::Agent::REPLAYED:
       return false;
     case bis::v1::Agent::INTERACTIVE:
+    case bis::v1::Agent::ADVERSARIAL:
       return true;
     default:
       return options.interactive;
+  }
+}
+
+bool is_adversarial(const bis::v1::Agent& agent,
+                    const EpisodeOptions& options) {
+  switch (agent.behaviour()) {
+    case bis::v1::Agent::ADVERSARIAL:
+      return true;
+    case bis::v1::Agent::BEHAVIOUR_UNSPECIFIED:
+      return options.adversarial;
+    default:
+      return false;
   }
 }
 
@@ -503,7 +533,8 @@ Entities make_entities(const EntitySetup& s) {
       rng = own.get();
     }
     if (is_interactive(a, *s.options)) {
-      out.push_back(std::make_unique<InteractiveHuman>(a, i, s, rng));
+      out.push_back(std::make_unique<InteractiveHuman>(
+          a, i, s, rng, is_adversarial(a, *s.options)));
     } else {
       out.push_back(std::make_unique<ReplayedHuman>(a, i, s, rng));
     }

@@ -129,6 +129,11 @@ uint64_t entity_seed(uint64_t episode_seed, int k);
 /// human_mode when it leaves it unspecified.
 bool is_interactive(const bis::v1::Agent& agent, const EpisodeOptions& options);
 
+/// Whether an interactive HUMAN is adversarial (its policy's command applied
+/// within the plausibility envelope, no avoidance controller): its behaviour
+/// ADVERSARIAL, or human_mode ADVERSARIAL when it leaves it unspecified.
+bool is_adversarial(const bis::v1::Agent& agent, const EpisodeOptions& options);
+
 /// The scenario's HUMAN agents in order, then its obstacles in order, each
 /// connected to the others. Throws std::invalid_argument for what the world
 /// cannot run (a replayed human whose recording is too short, an
