@@ -39,6 +39,9 @@ bis_add_host_test(host_urdf_defaults_test SOURCES urdf_defaults_test.cc)
 # Worlds with several humans and obstacles, Theorem 1 per constraint.
 bis_add_host_test(host_crowd_episode_test SOURCES crowd_episode_test.cc)
 bis_add_host_test(host_nullspace_episode_test SOURCES nullspace_episode_test.cc)
+# The attacker and adversarial humans: the envelope over whole episodes, the
+# bang-bang closed form, the policy's selection and fingerprint.
+bis_add_host_test(host_attacker_test SOURCES attacker_episode_test.cc)
 bis_add_host_test(host_bundled_experiments_test
                   SOURCES bundled_experiments_test.cc)
 

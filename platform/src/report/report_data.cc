@@ -173,7 +173,8 @@ LoadedScenario locate_scenario(const bis::v1::ResultFile& result,
                                const std::filesystem::path& bundled) {
   const ScenarioRules rules{
       .default_interactive =
-          result.options().human_mode() == bis::v1::Options::INTERACTIVE,
+          result.options().human_mode() == bis::v1::Options::INTERACTIVE ||
+          result.options().human_mode() == bis::v1::Options::ADVERSARIAL,
       .lookahead =
           result.options().frame_timing() == bis::v1::Options::BIS_LOOKAHEAD};
   const InputManifest inputs = stored_manifest(result.provenance());

@@ -229,7 +229,9 @@ class InteractiveHuman : public Human {
     const bool reached = human_->goals().advance(
         truth_.position, truth_.velocity, opt_.goal_distance, opt_.goal_speed);
     if (reached) ++goals_;
-    return reached;
+    // An adversarial human's goals are its own record's only: the robot's
+    // efficiency is not credited with what its attacker achieves.
+    return reached && !adversarial_;
   }
 
   EntityView observe(int t) override {

@@ -56,7 +56,8 @@ class WorldEntity {
  public:
   virtual ~WorldEntity() = default;
   /// Sets the true state of frame t; returns whether the entity reached a
-  /// goal of its own (interactive humans).
+  /// goal of its own that counts in the efficiency (interactive humans;
+  /// not adversarial ones, whose goals only their own record counts).
   virtual bool begin_frame(int t) = 0;
   /// What the robot's side observes of the entity in frame t.
   virtual EntityView observe(int t) = 0;
