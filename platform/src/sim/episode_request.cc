@@ -9,7 +9,8 @@ namespace {
 // BIS_LOOKAHEAD is defined by the recording it looks ahead in.
 constexpr const char* kLookaheadInteractive =
     "options.frame_timing: BIS_LOOKAHEAD needs the passive human (a recording "
-    "to look one frame ahead in); human_mode INTERACTIVE has none";
+    "to look one frame ahead in); human_mode INTERACTIVE or ADVERSARIAL has "
+    "none";
 
 }  // namespace
 
