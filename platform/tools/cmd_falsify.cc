@@ -136,6 +136,7 @@ int run_falsify(const std::vector<std::string>& raw_args) {
   std::vector<std::string> args = raw_args;
   const auto params = take_repeated_flag(&args, "param");
   const auto robot_params = take_repeated_flag(&args, "robot_param");
+  const auto human_params = take_repeated_flag(&args, "human_param");
   if (!args.empty()) {
     std::fprintf(stderr, "bis falsify: unexpected argument '%s'\n",
                  args[0].c_str());
@@ -146,10 +147,11 @@ int run_falsify(const std::vector<std::string>& raw_args) {
     if (!FLAGS_join.empty()) return join(split_list(FLAGS_join));
     if (FLAGS_out.empty())
       throw std::invalid_argument("--out: expected the result's folder");
-    if (!FLAGS_experiment.empty() && (!params.empty() || !robot_params.empty()))
+    if (!FLAGS_experiment.empty() &&
+        (!params.empty() || !robot_params.empty() || !human_params.empty()))
       throw std::invalid_argument(
-          "--param and --robot_param: not with --experiment (its grids give "
-          "the configurations)");
+          "--param, --robot_param and --human_param: not with --experiment "
+          "(its grids and options give them)");
     host::FalsifySettings settings;
     settings.optimizer = FLAGS_optimizer;
     settings.budget = FLAGS_budget;
@@ -165,7 +167,8 @@ int run_falsify(const std::vector<std::string>& raw_args) {
     auto registry = host::load_plugins(FLAGS_plugins);
     host::RunPlan plan =
         FLAGS_experiment.empty()
-            ? single_configuration_plan(registry, params, robot_params, false)
+            ? single_configuration_plan(registry, params, robot_params,
+                                        human_params, false)
             : host::load_experiment(FLAGS_experiment, registry);
     if (plan.options.trace)
       throw std::invalid_argument(

@@ -10,10 +10,13 @@ const std::vector<Command>& commands() {
        &run_plugins},
       {"run", "run one robot model with one controller on scenarios",
        "bis run --scenario=FILE|DIR --robot=NAME --controller=NAME "
-       "[--param name=value ...] [--trace] [--out=FILE]",
+       "[--param name=value ...] [--human=passive|interactive|adversarial "
+       "[--human_policy=NAME --human_param name=value ...]] [--trace] "
+       "[--out=FILE]",
        "tools/cmd_run.cc",
        "plugins,urdf,package_path,python,out,force,jobs,isolate,episode_"
-       "timeout,scenario,robot,controller,estimation,safety_score,human",
+       "timeout,scenario,robot,controller,estimation,safety_score,human,"
+       "human_policy",
        &run_run},
       {"generate",
        "generate a scenario set (goals, obstacles and the humans' motion)",
@@ -42,7 +45,8 @@ const std::vector<Command>& commands() {
        "[--shard=i/N]; bis falsify --join=DIR,DIR,... --out=DIR",
        "tools/cmd_falsify.cc",
        "plugins,urdf,package_path,python,out,force,jobs,experiment,scenario,"
-       "robot,controller,estimation,safety_score,human,seed,shard",
+       "robot,controller,estimation,safety_score,human,human_policy,seed,"
+       "shard",
        &run_falsify},
       {"merge", "join the partial results of bis sweep --shard i/N",
        "bis merge SHARD.binpb... --out=FILE.binpb [--force]",

@@ -51,7 +51,12 @@ DEFINE_string(estimation, "kalman",
 DEFINE_string(safety_score, "bis",
               "Safety score: bis (approaching frames) or paper");
 DEFINE_string(human, "passive",
-              "Human: passive (replays its recording) or interactive");
+              "Human: passive (replays its recording), interactive (its "
+              "policy kept safe by SSA) or adversarial (its policy's command "
+              "within the plausibility envelope, no avoidance)");
+DEFINE_string(human_policy, "",
+              "Agent plugin of the humans that act (default heuristic_human); "
+              "its parameters by --human_param name=value (repeatable)");
 DEFINE_uint64(seed, 1,
               "Seed (generate: of the set, each scenario derives its own; "
               "falsify: of the searches, each search derives its own)");

@@ -12,17 +12,20 @@ DECLARE_string(controller);
 DECLARE_string(estimation);
 DECLARE_string(safety_score);
 DECLARE_string(human);
+DECLARE_string(human_policy);
 
 namespace bis::tools {
 
 host::RunPlan single_configuration_plan(
     const host::PluginRegistry& registry,
     const std::vector<std::string>& params,
-    const std::vector<std::string>& robot_params, bool trace) {
+    const std::vector<std::string>& robot_params,
+    const std::vector<std::string>& human_params, bool trace) {
   host::RunPlan plan;
   bis::v1::Options options =
       parse_run_options(FLAGS_estimation, FLAGS_safety_score, FLAGS_human);
   options.set_trace(trace);
+  set_human_policy(FLAGS_human_policy, human_params, &options);
   host::set_options(&plan, options);
   host::ConfigSpec config;
   config.robot = &registry.get(FLAGS_robot, BIS_KIND_ROBOT);
@@ -46,8 +49,13 @@ host::RunPlan single_configuration_plan(
              .lookahead = plan.options.bis_lookahead});
   // After the scenarios: they may ask for interactive humans with
   // --human=passive.
-  if (host::needs_human_agents(plan))
-    plan.human = host::default_human(registry);
+  if (host::needs_human_agents(plan)) {
+    plan.human = host::human_agent(registry, options, "--human_policy");
+  } else if (options.has_human_policy()) {
+    throw std::invalid_argument(
+        "--human_policy: expected --human=interactive or adversarial (or "
+        "a scenario whose humans act); no human would use it");
+  }
   return plan;
 }
 

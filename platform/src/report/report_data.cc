@@ -173,7 +173,8 @@ LoadedScenario locate_scenario(const bis::v1::ResultFile& result,
                                const std::filesystem::path& bundled) {
   const ScenarioRules rules{
       .default_interactive =
-          result.options().human_mode() == bis::v1::Options::INTERACTIVE,
+          result.options().human_mode() == bis::v1::Options::INTERACTIVE ||
+          result.options().human_mode() == bis::v1::Options::ADVERSARIAL,
       .lookahead =
           result.options().frame_timing() == bis::v1::Options::BIS_LOOKAHEAD};
   const InputManifest inputs = stored_manifest(result.provenance());
@@ -241,7 +242,7 @@ bis::v1::Episode resimulate(const bis::v1::ResultFile& result,
   bis::v1::Options options = result.options();
   options.set_trace(true);
   set_options(&plan, options);
-  if (needs_human_agents(plan)) plan.human = default_human(registry);
+  if (needs_human_agents(plan)) plan.human = human_agent(registry, options);
   plan.experiment = result.experiment();
   bis::v1::ResultFile one = execute(plan, 1, nullptr);
   bis::v1::Episode episode = std::move(*one.mutable_episodes(0));

@@ -9,7 +9,8 @@ namespace {
 // BIS_LOOKAHEAD is defined by the recording it looks ahead in.
 constexpr const char* kLookaheadInteractive =
     "options.frame_timing: BIS_LOOKAHEAD needs the passive human (a recording "
-    "to look one frame ahead in); human_mode INTERACTIVE has none";
+    "to look one frame ahead in); human_mode INTERACTIVE or ADVERSARIAL has "
+    "none";
 
 }  // namespace
 
@@ -36,7 +37,9 @@ EpisodeOptions episode_options(const bis::v1::Options& options) {
   EpisodeOptions out;
   out.ground_truth = options.estimation() == bis::v1::Options::GROUND_TRUTH;
   out.paper_safety = options.safety_score() == bis::v1::Options::PAPER;
-  out.interactive = options.human_mode() == bis::v1::Options::INTERACTIVE;
+  out.adversarial = options.human_mode() == bis::v1::Options::ADVERSARIAL;
+  out.interactive =
+      options.human_mode() == bis::v1::Options::INTERACTIVE || out.adversarial;
   out.bis_lookahead = options.frame_timing() == bis::v1::Options::BIS_LOOKAHEAD;
   out.trace = options.trace();
   check_options(out);

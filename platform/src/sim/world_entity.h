@@ -56,7 +56,8 @@ class WorldEntity {
  public:
   virtual ~WorldEntity() = default;
   /// Sets the true state of frame t; returns whether the entity reached a
-  /// goal of its own (interactive humans).
+  /// goal of its own that counts in the efficiency (interactive humans;
+  /// not adversarial ones, whose goals only their own record counts).
   virtual bool begin_frame(int t) = 0;
   /// What the robot's side observes of the entity in frame t.
   virtual EntityView observe(int t) = 0;
@@ -128,6 +129,11 @@ uint64_t entity_seed(uint64_t episode_seed, int k);
 /// Whether a HUMAN agent is interactive: its behaviour, or the experiment's
 /// human_mode when it leaves it unspecified.
 bool is_interactive(const bis::v1::Agent& agent, const EpisodeOptions& options);
+
+/// Whether an interactive HUMAN is adversarial (its policy's command applied
+/// within the plausibility envelope, no avoidance controller): its behaviour
+/// ADVERSARIAL, or human_mode ADVERSARIAL when it leaves it unspecified.
+bool is_adversarial(const bis::v1::Agent& agent, const EpisodeOptions& options);
 
 /// The scenario's HUMAN agents in order, then its obstacles in order, each
 /// connected to the others. Throws std::invalid_argument for what the world
