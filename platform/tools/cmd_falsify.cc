@@ -21,6 +21,7 @@
 #include "results/fingerprint.h"
 #include "results/provenance.h"
 #include "run/shard.h"
+#include "scenario/scenario_set.h"
 #include "single_configuration.h"
 #include "summary.h"
 
@@ -71,11 +72,47 @@ void print_search(const bis::v1::Search& s) {
         s.configuration().id().c_str(), s.base_scenario().c_str(),
         s.evaluations_to_first_collision(), s.evaluations(),
         m.collision_frames(), m.nearest_distance(), s.robustness_margin());
+    if (!s.reproduce().empty())
+      std::printf("  reproduce (in %s): %s\n", FLAGS_out.c_str(),
+                  s.reproduce().c_str());
   } else {
     std::printf("%s on %s: no collision in %u episodes (nearest %.3f m)\n",
                 s.configuration().id().c_str(), s.base_scenario().c_str(),
                 s.evaluations(), m.nearest_distance());
   }
+}
+
+// A bis run command line that runs `config` under `options` on `scenario`.
+std::string reproduce_command(const bis::v1::Configuration& config,
+                              const bis::v1::Options& options,
+                              const std::string& scenario) {
+  auto value = [](const bis::v1::ParamValue& p) {
+    return p.choice().empty() ? host::format_value(p.value()) : p.choice();
+  };
+  std::string cmd = "bis run --robot=" + config.robot() +
+                    " --controller=" + config.controller();
+  for (const auto& p : config.robot_params())
+    cmd += " --robot_param " + p.name() + "=" + value(p);
+  for (const auto& p : config.controller_params())
+    cmd += " --param " + p.name() + "=" + value(p);
+  if (options.estimation() == bis::v1::Options::GROUND_TRUTH)
+    cmd += " --estimation=ground_truth";
+  if (options.safety_score() == bis::v1::Options::PAPER)
+    cmd += " --safety_score=paper";
+  if (options.frame_timing() == bis::v1::Options::BIS_LOOKAHEAD)
+    cmd += " --frame_timing=bis_lookahead";
+  if (options.human_mode() == bis::v1::Options::INTERACTIVE)
+    cmd += " --human=interactive";
+  if (options.human_mode() == bis::v1::Options::ADVERSARIAL)
+    cmd += " --human=adversarial";
+  if (options.has_human_policy()) {
+    cmd += " --human_policy=" + options.human_policy().plugin();
+    for (const auto& axis : options.human_policy().grid())
+      cmd += " --human_param " + axis.name() + "=" +
+             (axis.choices_size() > 0 ? axis.choices(0)
+                                      : host::format_value(axis.values(0)));
+  }
+  return cmd + " --scenario=" + scenario;
 }
 
 // The output folder: refuses to replace a result without --force.
@@ -218,6 +255,16 @@ int run_falsify(const std::vector<std::string>& raw_args) {
               progress.update(done_before + evaluations, searches * per_search);
             });
         search->set_search_index(static_cast<uint32_t>(k));
+        // Under per-configuration noise the seed follows the configuration's
+        // id, which a label changes and bis run cannot give.
+        const bool same_seed = plan.options_message.noise_streams() !=
+                                   bis::v1::Options::PER_CONFIGURATION ||
+                               search->configuration().controller_label() ==
+                                   search->configuration().controller();
+        if (search->counterexamples_size() > 0 && same_seed)
+          search->set_reproduce(reproduce_command(search->configuration(),
+                                                  plan.options_message,
+                                                  search->counterexamples(0)));
         done_before += per_search;
       }
     }

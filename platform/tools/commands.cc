@@ -16,7 +16,7 @@ const std::vector<Command>& commands() {
        "tools/cmd_run.cc",
        "plugins,urdf,package_path,python,out,force,jobs,isolate,episode_"
        "timeout,scenario,robot,controller,estimation,safety_score,human,"
-       "human_policy",
+       "human_policy,frame_timing",
        &run_run},
       {"generate",
        "generate a scenario set (goals, obstacles and the humans' motion)",
@@ -46,7 +46,7 @@ const std::vector<Command>& commands() {
        "tools/cmd_falsify.cc",
        "plugins,urdf,package_path,python,out,force,jobs,experiment,scenario,"
        "robot,controller,estimation,safety_score,human,human_policy,seed,"
-       "shard",
+       "shard,frame_timing",
        &run_falsify},
       {"merge", "join the partial results of bis sweep --shard i/N",
        "bis merge SHARD.binpb... --out=FILE.binpb [--force]",

@@ -48,6 +48,10 @@ DEFINE_string(controller, "none", "Controller plugin");
 DEFINE_string(estimation, "kalman",
               "What controllers see: kalman (estimates, the paper) or "
               "ground_truth (the original benchmark)");
+DEFINE_string(frame_timing, "causal",
+              "Loop order: causal (the controller sees the human of its own "
+              "frame, the paper) or bis_lookahead (of the frame before, the "
+              "original benchmark)");
 DEFINE_string(safety_score, "bis",
               "Safety score: bis (approaching frames) or paper");
 DEFINE_string(human, "passive",

@@ -49,6 +49,24 @@ inline bis::v1::Options parse_run_options(const std::string& estimation,
   return o;
 }
 
+/// Options.frame_timing from --frame_timing's text: causal (the paper) or
+/// bis_lookahead (the original's loop order); throws std::invalid_argument
+/// naming the flag.
+inline void set_frame_timing(const std::string& timing,
+                             bis::v1::Options* options) {
+  if (timing == "causal") {
+    // CAUSAL is what an unset field means: left unset, the options (and
+    // every result written before the flag) stay the same bytes.
+    options->clear_frame_timing();
+  } else if (timing == "bis_lookahead") {
+    options->set_frame_timing(bis::v1::Options::BIS_LOOKAHEAD);
+  } else {
+    throw std::invalid_argument(
+        "--frame_timing: expected causal or bis_lookahead, got '" + timing +
+        "'");
+  }
+}
+
 /// Sets options->human_policy from --human_policy and its --human_param
 /// "name=value" texts (each one value); nothing when the policy is empty
 /// and no parameter is given. Throws std::invalid_argument naming the flag.

@@ -11,6 +11,7 @@ DECLARE_string(robot);
 DECLARE_string(controller);
 DECLARE_string(estimation);
 DECLARE_string(safety_score);
+DECLARE_string(frame_timing);
 DECLARE_string(human);
 DECLARE_string(human_policy);
 
@@ -25,6 +26,7 @@ host::RunPlan single_configuration_plan(
   bis::v1::Options options =
       parse_run_options(FLAGS_estimation, FLAGS_safety_score, FLAGS_human);
   options.set_trace(trace);
+  set_frame_timing(FLAGS_frame_timing, &options);
   set_human_policy(FLAGS_human_policy, human_params, &options);
   host::set_options(&plan, options);
   host::ConfigSpec config;

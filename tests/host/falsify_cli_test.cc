@@ -166,6 +166,57 @@ TEST(FalsifyCli, ShardsJoinIntoTheWholeRunByteForByte) {
       << other.output;
 }
 
+TEST(FalsifyCli, ItsReproduceCommandReproducesUnderTheOriginalsSemantics) {
+  // An experiment with the original's options (true state, one frame of
+  // look-ahead) and a labelled, parameterised method: the recorded bis run
+  // command carries them as flags.
+  const std::string dir = scratch_dir("falsify_reproduce");
+  {
+    std::ofstream e(dir + "/x.experiment");
+    e << "name: \"x\"\nscenarios: \"" << BIS_SOURCE_DIR
+      << "/scenarios/original\"\nrobots { plugin: \"unicycle\" }\n"
+         "controllers { plugin: \"ssa\" label: \"careful\" grid { name: "
+         "\"d_min\" values: [2] } grid { name: \"bis_margin\" values: [1] } "
+         "}\noptions { estimation: GROUND_TRUTH frame_timing: BIS_LOOKAHEAD "
+         "}\n";
+  }
+  const auto r = run_bis(
+      "falsify --experiment=" + dir +
+      "/x.experiment --scenario_limit=1 --budget=64 --out=" + dir + "/f");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto f = read_falsification(dir + "/f");
+  const auto& s = f.searches(0);
+  ASSERT_TRUE(s.found()) << r.output;
+  const std::string& cmd = s.reproduce();
+  ASSERT_EQ(cmd.rfind("bis run ", 0), 0u) << cmd;
+  EXPECT_NE(cmd.find("--estimation=ground_truth"), std::string::npos) << cmd;
+  EXPECT_NE(cmd.find("--frame_timing=bis_lookahead"), std::string::npos) << cmd;
+  EXPECT_NE(cmd.find("--param d_min=2"), std::string::npos) << cmd;
+  // Run where the result is, as the record says.
+  const auto run =
+      bis::testing::run_command("cd '" + dir + "/f' && " + BIS_BINARY +
+                                cmd.substr(3) + " --out=" + dir + "/run.binpb");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  bis::v1::ResultFile result;
+  read_result(dir + "/run.binpb", &result);
+  EXPECT_EQ(result.episodes(0).metrics().SerializeAsString(),
+            s.best_metrics().SerializeAsString());
+  // Without the look-ahead the same file is another episode: the option
+  // matters, so the command must carry it.
+  std::string causal = cmd.substr(4);
+  causal.replace(causal.find(" --frame_timing=bis_lookahead"),
+                 std::string(" --frame_timing=bis_lookahead").size(), "");
+  ASSERT_EQ(
+      bis::testing::run_command("cd '" + dir + "/f' && " + BIS_BINARY + " " +
+                                causal + " --out=" + dir + "/causal.binpb")
+          .exit_code,
+      0);
+  bis::v1::ResultFile other;
+  read_result(dir + "/causal.binpb", &other);
+  EXPECT_NE(other.episodes(0).metrics().SerializeAsString(),
+            s.best_metrics().SerializeAsString());
+}
+
 TEST(FalsifyCli, BadRequestsAreOneLineAndLoseNothing) {
   const std::string dir = scratch_dir("falsify_bad");
   struct Case {
