@@ -110,6 +110,7 @@ endif()
 add_library(bis_falsify STATIC
   falsify/cmaes_batches.cc
   falsify/falsification_join.cc
+  falsify/falsification_run.cc
   falsify/human_motion.cc
   falsify/search.cc)
 target_link_libraries(bis_falsify PUBLIC bis_host PRIVATE Pagmo::pagmo)

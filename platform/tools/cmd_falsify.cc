@@ -14,6 +14,7 @@
 #include "execution.h"
 #include "experiment/experiment_plan.h"
 #include "falsify/falsification_join.h"
+#include "falsify/falsification_run.h"
 #include "falsify/search.h"
 #include "io/proto_io.h"
 #include "io/safe_file.h"
@@ -53,6 +54,9 @@ DEFINE_string(objective, "distance",
 DEFINE_double(workspace_margin, 2.0,
               "Margin (m, times length_scale) around the scenario's "
               "positions and goals that bounds the human");
+DEFINE_uint32(seeds, 1,
+              "Searches per configuration and scenario, with seeds --seed, "
+              "--seed + 1, ... (1 to 1000)");
 DEFINE_uint32(scenario_limit, 0,
               "Search only the first N scenarios of the set (0: all)");
 DECLARE_string(shard);
@@ -80,39 +84,6 @@ void print_search(const bis::v1::Search& s) {
                 s.configuration().id().c_str(), s.base_scenario().c_str(),
                 s.evaluations(), m.nearest_distance());
   }
-}
-
-// A bis run command line that runs `config` under `options` on `scenario`.
-std::string reproduce_command(const bis::v1::Configuration& config,
-                              const bis::v1::Options& options,
-                              const std::string& scenario) {
-  auto value = [](const bis::v1::ParamValue& p) {
-    return p.choice().empty() ? host::format_value(p.value()) : p.choice();
-  };
-  std::string cmd = "bis run --robot=" + config.robot() +
-                    " --controller=" + config.controller();
-  for (const auto& p : config.robot_params())
-    cmd += " --robot_param " + p.name() + "=" + value(p);
-  for (const auto& p : config.controller_params())
-    cmd += " --param " + p.name() + "=" + value(p);
-  if (options.estimation() == bis::v1::Options::GROUND_TRUTH)
-    cmd += " --estimation=ground_truth";
-  if (options.safety_score() == bis::v1::Options::PAPER)
-    cmd += " --safety_score=paper";
-  if (options.frame_timing() == bis::v1::Options::BIS_LOOKAHEAD)
-    cmd += " --frame_timing=bis_lookahead";
-  if (options.human_mode() == bis::v1::Options::INTERACTIVE)
-    cmd += " --human=interactive";
-  if (options.human_mode() == bis::v1::Options::ADVERSARIAL)
-    cmd += " --human=adversarial";
-  if (options.has_human_policy()) {
-    cmd += " --human_policy=" + options.human_policy().plugin();
-    for (const auto& axis : options.human_policy().grid())
-      cmd += " --human_param " + axis.name() + "=" +
-             (axis.choices_size() > 0 ? axis.choices(0)
-                                      : host::format_value(axis.values(0)));
-  }
-  return cmd + " --scenario=" + scenario;
 }
 
 // The output folder: refuses to replace a result without --force.
@@ -200,6 +171,9 @@ int run_falsify(const std::vector<std::string>& raw_args) {
     settings.objective = FLAGS_objective;
     settings.workspace_margin = FLAGS_workspace_margin;
     host::check_settings(settings);
+    if (FLAGS_seeds < 1 || FLAGS_seeds > 1000)
+      throw std::invalid_argument("--seeds: expected 1 to 1000, got " +
+                                  std::to_string(FLAGS_seeds));
     const int jobs = jobs_or_cores(FLAGS_jobs);
     auto registry = host::load_plugins(FLAGS_plugins);
     host::RunPlan plan =
@@ -221,53 +195,17 @@ int run_falsify(const std::vector<std::string>& raw_args) {
     const std::filesystem::path out = prepare_out();
     const std::filesystem::path result_path = out / "falsification.binpb";
 
-    bis::v1::FalsificationResult result;
-    result.set_schema_version(host::kFalsificationFormatVersion);
-    *result.mutable_options() =
-        host::settings_record(settings, plan.options_message);
-    const size_t total = plan.configs.size() * plan.scenarios.size();
-    result.set_total_searches(static_cast<uint32_t>(total));
-    if (!FLAGS_shard.empty()) result.set_shard(host::shard_name(shard));
-    const std::vector<size_t> mine = host::shard_indices(total, shard);
-    const size_t searches = mine.size();
-    const size_t per_search =
-        settings.budget / settings.population * settings.population;
+    host::FalsificationRequest request;
+    request.settings = settings;
+    request.seeds = FLAGS_seeds;
+    request.shard = shard;
+    request.sharded = !FLAGS_shard.empty();
+    request.out = out;
+    request.overwrite = FLAGS_force;
+    request.jobs = jobs;
     Progress progress("falsify");
-    size_t done_before = 0;
-    const host::ScenarioRules rules{};
-    for (const size_t k : mine) {
-      const size_t c = k / plan.scenarios.size();
-      const auto& base = plan.scenarios[k % plan.scenarios.size()];
-      {
-        auto write = [&](const bis::v1::Scenario& s) {
-          const std::string name = "counterexamples/c" + std::to_string(c) +
-                                   "_" + s.name() + ".binpb";
-          // What bis run will be asked to accept, checked before it is kept.
-          host::validate_scenario(s, out / name, rules);
-          host::write_proto(out / name, s, FLAGS_force);
-          return name;
-        };
-        host::ExecuteOptions exec;
-        exec.jobs = jobs;
-        auto* search = result.add_searches();
-        *search = host::falsify_one(
-            plan, c, base, settings, exec, write, [&](size_t evaluations) {
-              progress.update(done_before + evaluations, searches * per_search);
-            });
-        search->set_search_index(static_cast<uint32_t>(k));
-        // Under per-configuration noise the seed follows the configuration's
-        // id, which a label changes and bis run cannot give.
-        const bool same_seed = plan.options_message.noise_streams() !=
-                                   bis::v1::Options::PER_CONFIGURATION ||
-                               search->configuration().controller_label() ==
-                                   search->configuration().controller();
-        if (search->counterexamples_size() > 0 && same_seed)
-          search->set_reproduce(reproduce_command(search->configuration(),
-                                                  plan.options_message,
-                                                  search->counterexamples(0)));
-        done_before += per_search;
-      }
-    }
+    bis::v1::FalsificationResult result = host::run_falsification(
+        plan, request, [&](size_t d, size_t n) { progress.update(d, n); });
     progress.finish();
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
@@ -291,9 +229,9 @@ int run_falsify(const std::vector<std::string>& raw_args) {
                 host::worst_case_markdown(result, host::worst_case_rows(result))
                     .c_str());
     std::printf(
-        "%zu of %zu searches found a collision in %.2f s; result "
+        "%zu of %d searches found a collision in %.2f s; result "
         "written to %s\n",
-        found, searches, wall, result_path.c_str());
+        found, result.searches_size(), wall, result_path.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bis falsify: %s\n", e.what());
     return kExitUsage;

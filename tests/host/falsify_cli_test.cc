@@ -124,7 +124,8 @@ TEST(FalsifyCli, ShardsJoinIntoTheWholeRunByteForByte) {
          "controllers { plugin: \"ssa\" }\ncontrollers { plugin: \"pfm\" }\n";
   }
   const std::string common = "falsify --experiment=" + dir +
-                             "/x.experiment --scenario_limit=2 --budget=48 ";
+                             "/x.experiment --scenario_limit=2 --budget=48 "
+                             "--seeds=2 ";
   ASSERT_EQ(run_bis(common + "--out=" + dir + "/all").exit_code, 0);
   for (int i = 0; i < 2; ++i)
     ASSERT_EQ(run_bis(common + "--jobs=1 --shard=" + std::to_string(i) +
@@ -136,7 +137,7 @@ TEST(FalsifyCli, ShardsJoinIntoTheWholeRunByteForByte) {
   ASSERT_EQ(joined.exit_code, 0) << joined.output;
   auto whole = read_falsification(dir + "/all");
   auto parts = read_falsification(dir + "/joined");
-  EXPECT_EQ(whole.total_searches(), 4u);
+  EXPECT_EQ(whole.total_searches(), 8u);
   whole.clear_provenance();
   parts.clear_provenance();
   EXPECT_EQ(serialize_deterministic(whole), serialize_deterministic(parts));
@@ -152,9 +153,22 @@ TEST(FalsifyCli, ShardsJoinIntoTheWholeRunByteForByte) {
   const auto missing =
       run_bis("falsify --join=" + dir + "/s0 --out=" + dir + "/j2");
   EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_NE(missing.output.find("--join: search 1 of 4 is in no shard given"),
+  EXPECT_NE(missing.output.find("--join: search 1 of 8 is in no shard given"),
             std::string::npos)
       << missing.output;
+  // The second seed of a search is the search a run with that seed makes.
+  const std::string single = "falsify --experiment=" + dir +
+                             "/x.experiment --scenario_limit=2 --budget=48 ";
+  ASSERT_EQ(run_bis(single + "--seed=2 --out=" + dir + "/seed2").exit_code, 0);
+  auto second = read_falsification(dir + "/seed2").searches(0);
+  auto from_pair = whole.searches(1);
+  EXPECT_EQ(from_pair.seed(), 2u);
+  EXPECT_EQ(second.seed(), 2u);
+  EXPECT_EQ(from_pair.best_by_batch_size(), second.best_by_batch_size());
+  EXPECT_EQ(from_pair.best_metrics().SerializeAsString(),
+            second.best_metrics().SerializeAsString());
+  EXPECT_EQ(from_pair.evaluations_to_first_collision(),
+            second.evaluations_to_first_collision());
   ASSERT_EQ(run_bis(common + "--seed=9 --shard=1/2 --out=" + dir + "/other")
                 .exit_code,
             0);
