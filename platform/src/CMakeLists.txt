@@ -59,6 +59,7 @@ add_library(bis_host STATIC
   scenario/scenario_set.cc
   sim/agent.cc
   sim/control_call.cc
+  sim/disturbances.cc
   sim/episode.cc
   sim/episode_request.cc
   sim/kalman_filter.cc

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <thread>
 
 #include "command.h"
@@ -42,6 +43,7 @@ int run_run(const std::vector<std::string>& raw_args) {
   std::vector<std::string> args = raw_args;
   const auto params = take_repeated_flag(&args, "param");
   const auto robot_params = take_repeated_flag(&args, "robot_param");
+  const auto disturbances = take_repeated_flag(&args, "disturbance");
   if (!args.empty()) {
     std::fprintf(stderr, "bis run: unexpected argument '%s'\n",
                  args[0].c_str());
@@ -74,6 +76,15 @@ int run_run(const std::vector<std::string>& raw_args) {
       given.push_back(host::split_assignment(p, "--robot_param"));
     config.robot_params =
         host::resolve_params(*config.robot, given, "--robot_param");
+    for (const auto& d : disturbances) {
+      const auto [name, text] = host::split_assignment(d, "--disturbance");
+      char* end = nullptr;
+      const double value = std::strtod(text.c_str(), &end);
+      if (text.empty() || *end != '\0')
+        throw std::invalid_argument("--disturbance: " + name +
+                                    ": expected a number, got '" + text + "'");
+      host::set_disturbance(&config.disturbances, name, value, "--disturbance");
+    }
     plan.configs.push_back(config);
     const std::string scen = FLAGS_scenario.empty()
                                  ? bundled_scenarios_dir() + "/smoke"

@@ -10,7 +10,8 @@ const std::vector<Command>& commands() {
        &run_plugins},
       {"run", "run one robot model with one controller on scenarios",
        "bis run --scenario=FILE|DIR --robot=NAME --controller=NAME "
-       "[--param name=value ...] [--trace] [--out=FILE]",
+       "[--param name=value ...] [--disturbance name=value ...] [--trace] "
+       "[--out=FILE]",
        "tools/cmd_run.cc",
        "plugins,urdf,package_path,python,out,force,jobs,isolate,episode_"
        "timeout",

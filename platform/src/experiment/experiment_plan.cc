@@ -98,6 +98,53 @@ void check_baselines(const bis::v1::Experiment& e,
   }
 }
 
+// The disturbance points: options.disturbances with each point of the
+// cartesian product of the disturbance axes set on it (the last axis
+// varying fastest); the options' alone when there are no axes.
+std::vector<Disturbances> disturbance_points(const bis::v1::Experiment& e,
+                                             const std::string& file) {
+  std::vector<Disturbances> points(1);
+  try {
+    points[0] = disturbances_from(e.options().disturbances(),
+                                  file + ": options.disturbances");
+  } catch (const std::invalid_argument& err) {
+    throw FileError(err.what());
+  }
+  for (int a = 0; a < e.disturbances_size(); ++a) {
+    const auto& axis = e.disturbances(a);
+    const std::string field =
+        file + ": disturbances[" + std::to_string(a) + "]";
+    if (axis.values().empty() || !axis.choices().empty())
+      throw FileError(field + " ('" + printable(axis.name()) +
+                      "'): expected at least one value and no choices");
+    if (points.size() * axis.values_size() > kMaxConfigurations)
+      throw FileError(field + " ('" + printable(axis.name()) +
+                      "'): expected a grid of at most " +
+                      std::to_string(kMaxConfigurations) + " points");
+    try {
+      Disturbances named;  // 0 is in every disturbance's range
+      set_disturbance(&named, axis.name(), 0, field + ".name");
+    } catch (const std::invalid_argument& err) {
+      throw FileError(err.what());
+    }
+    std::vector<Disturbances> next;
+    for (const auto& p : points) {
+      for (int v = 0; v < axis.values_size(); ++v) {
+        Disturbances q = p;
+        try {
+          set_disturbance(&q, axis.name(), axis.values(v),
+                          field + ".values[" + std::to_string(v) + "]");
+        } catch (const std::invalid_argument& err) {
+          throw FileError(err.what());
+        }
+        next.push_back(q);
+      }
+    }
+    points = std::move(next);
+  }
+  return points;
+}
+
 }  // namespace
 
 RunPlan plan_experiment(const bis::v1::Experiment& e,
@@ -112,6 +159,8 @@ RunPlan plan_experiment(const bis::v1::Experiment& e,
     throw FileError(file + ": scenarios: expected a scenario folder");
   RunPlan plan;
   plan.experiment = e.name().empty() ? path.stem().string() : e.name();
+  // Before set_options, which checks options.disturbances without the file.
+  const std::vector<Disturbances> disturbed = disturbance_points(e, file);
   set_options(&plan, e.options());
   if (e.replications() > kMaxReplications)
     throw FileError(file + ": replications: expected 1 to " +
@@ -180,24 +229,28 @@ RunPlan plan_experiment(const bis::v1::Experiment& e,
                              only, grid.baseline()});
   }
   check_baselines(e, labels, file);
-  if (robots.size() * controllers.size() > kMaxConfigurations)
-    throw FileError(file + ": robots x controllers: expected at most " +
-                    std::to_string(kMaxConfigurations) +
-                    " configurations, got " +
-                    std::to_string(robots.size() * controllers.size()));
+  if (robots.size() * controllers.size() * disturbed.size() >
+      kMaxConfigurations)
+    throw FileError(
+        file + ": robots x controllers x disturbances: expected at most " +
+        std::to_string(kMaxConfigurations) + " configurations, got " +
+        std::to_string(robots.size() * controllers.size() * disturbed.size()));
   for (const auto& r : robots) {
     for (const auto& c : controllers) {
       if (!c.robots.empty() && std::find(c.robots.begin(), c.robots.end(),
                                          robot_name(r)) == c.robots.end())
         continue;
-      ConfigSpec spec;
-      spec.robot = r.plugin;
-      spec.robot_params = r.params;
-      spec.controller = c.plugin;
-      spec.controller_params = c.params;
-      spec.label = c.label;
-      spec.baseline = c.baseline;
-      plan.configs.push_back(std::move(spec));
+      for (const auto& d : disturbed) {
+        ConfigSpec spec;
+        spec.robot = r.plugin;
+        spec.robot_params = r.params;
+        spec.controller = c.plugin;
+        spec.controller_params = c.params;
+        spec.label = c.label;
+        spec.baseline = c.baseline;
+        spec.disturbances = d;
+        plan.configs.push_back(std::move(spec));
+      }
     }
   }
   // Configuration ids must be unique: they key results, seeds and diffs.

@@ -11,7 +11,9 @@
 namespace bis::host {
 
 /// Expands `experiment` (read from `path`): each robot grid point x each
-/// controller grid point, in file order with the last axis varying fastest.
+/// controller grid point x each point of the disturbance axes (on top of
+/// options.disturbances; ConfigSpec.disturbances), in file order with the
+/// last axis varying fastest.
 /// Every plugin name and parameter value is checked first, and every
 /// baseline (a controller grid's: the label of another method of the
 /// experiment, the same for every grid of one method; none on a robot

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "loader/params.h"
+#include "sim/disturbances.h"
 
 namespace bis::host {
 namespace {
@@ -23,6 +24,18 @@ void collect(const Params& params, const char* side,
   for (const auto& p : params) (*out)[side + p.name()] = value_text(p);
 }
 
+// "d." before a disturbance's name: the set ones of a configuration, in
+// their proto order (unset ones are absent, i.e. differ from any value).
+std::vector<std::pair<std::string, std::string>> disturbance_texts(
+    const bis::v1::Configuration& config) {
+  std::vector<std::pair<std::string, std::string>> out;
+  const std::vector<double> values = disturbance_values(config.disturbances());
+  const auto& names = disturbance_names();
+  for (size_t i = 0; i < names.size(); ++i)
+    if (values[i] != 0) out.emplace_back(names[i], format_number(values[i]));
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::string> short_labels(const bis::v1::ResultFile& result) {
@@ -34,6 +47,8 @@ std::vector<std::string> short_labels(const bis::v1::ResultFile& result) {
     const auto& config = result.configurations(c);
     collect(config.robot_params(), "r.", &values[c]);
     collect(config.controller_params(), "c.", &values[c]);
+    for (const auto& [name, text] : disturbance_texts(config))
+      values[c]["d." + name] = text;
     groups[{config.robot(), config.controller_label()}].push_back(c);
   }
   std::vector<std::string> out(n);
@@ -58,6 +73,11 @@ std::vector<std::string> short_labels(const bis::v1::ResultFile& result) {
           if (!params.empty()) params += ',';
           params += p.name() + "=" + value_text(p);
         }
+      for (const auto& [name, text] : disturbance_texts(config)) {
+        if (!varying.count("d." + name)) continue;
+        if (!params.empty()) params += ',';
+        params += name + "=" + text;
+      }
       out[c] = key.second.empty() ? config.controller() : key.second;
       if (!params.empty()) out[c] += "{" + params + "}";
     }

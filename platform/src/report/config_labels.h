@@ -18,6 +18,8 @@ namespace bis::host {
 /// robot model and method, i.e. the axes of its grid, as the id writes
 /// them: "ssa{eta=8}" for "ur5e{base_x=-0.4,...}/ssa{d_min=0.2,eta=8,k=0.2}"
 /// when eta is all that varies, "none" for a method of one configuration.
+/// Disturbances (Configuration.disturbances) that vary the same way follow
+/// the parameters: "ssa{measurement_delay_frames=2}".
 std::vector<std::string> short_labels(const bis::v1::ResultFile& result);
 
 /// labels[c], or configuration c's id when `labels` does not cover it.

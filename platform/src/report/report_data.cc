@@ -149,6 +149,8 @@ ConfigSpec config_spec(const bis::v1::Configuration& configuration,
       *spec.controller, given(configuration.controller_params()), origin);
   if (configuration.controller_label() != configuration.controller())
     spec.label = configuration.controller_label();
+  spec.disturbances = disturbances_from(configuration.disturbances(),
+                                        origin + ": disturbances");
   const std::string id = configuration_id(spec);
   if (id != configuration.id())
     throw AnalysisError("configurations: id '" + configuration.id() +

@@ -29,6 +29,8 @@ std::string configuration_id(const ConfigSpec& c) {
   id += c.label.empty() ? std::string(c.controller->name()) : c.label;
   if (c.controller_params.size() > 0)
     id += "{" + c.controller_params.to_string() + "}";
+  // Nothing when none is on: undisturbed ids are those of before.
+  if (c.disturbances.any()) id += "/disturb{" + to_string(c.disturbances) + "}";
   return id;
 }
 
@@ -126,6 +128,8 @@ bis::v1::ResultFile result_skeleton(const RunPlan& plan) {
         c.label.empty() ? std::string(c.controller->name()) : c.label);
     copy_params(c.controller_params, cfg->mutable_controller_params());
     cfg->set_baseline(c.baseline);
+    if (c.disturbances.any())
+      *cfg->mutable_disturbances() = to_proto(c.disturbances);
   }
   return result;
 }
@@ -141,6 +145,7 @@ EpisodeRequest episode_request(const RunPlan& plan, size_t index) {
   req.controller_params = cfg.controller_params;
   req.human = plan.human;
   req.options = plan.options;
+  req.options.disturbances = cfg.disturbances;
   req.seed = episode_seed(plan, key);
   return req;
 }

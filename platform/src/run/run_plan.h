@@ -26,6 +26,12 @@ struct ConfigSpec {
   /// The label of the method this one is compared with at equal safety
   /// (PluginGrid.baseline, stored as Configuration.baseline); empty: none.
   std::string baseline;
+  /// The disturbances of this configuration's episodes: everything they
+  /// run with (plan_experiment folds the experiment's options.disturbances
+  /// and its disturbance axes in here; the plan's options' own are not
+  /// applied besides). Stored as Configuration.disturbances and, when any
+  /// is on, part of the id.
+  Disturbances disturbances;
 };
 
 /// Everything one run or sweep executes.
@@ -72,7 +78,9 @@ uint64_t episode_seed(const RunPlan& plan, const EpisodeKey& key);
 bis::v1::Episode episode_identity(const RunPlan& plan, size_t index);
 
 /// Stable identifier of a configuration, e.g. "ball3d/ssa{d_min=2,eta=1}":
-/// parameters in declaration order, only those given explicitly.
+/// parameters in declaration order, only those given explicitly; then, when
+/// any disturbance is on, "/disturb{measurement_delay_frames=2}" (the set
+/// disturbances in the order of their proto fields).
 std::string configuration_id(const ConfigSpec& config);
 
 /// Called after each finished episode with (done, total).

@@ -405,6 +405,8 @@ int worker_main(const std::string& plugins, const LibraryConfig& config,
           params_from(*spec.controller, c.controller_params());
       if (c.controller_label() != c.controller())
         spec.label = c.controller_label();
+      spec.disturbances =
+          disturbances_from(c.disturbances(), "configuration " + c.id());
       plan.configs.push_back(std::move(spec));
     }
     char head[4];

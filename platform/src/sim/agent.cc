@@ -168,10 +168,12 @@ void SimAgent::rk4(VecN* x, const VecN& u, bool have_f_g) {
 }
 
 void SimAgent::measure(RandomStream& rng, double measurement_sigma,
-                       double control_sigma, bool estimate) {
+                       double control_sigma, bool estimate,
+                       double noise_scale) {
   measurement_ = x_;
-  for (int i = 0; i < nx_; ++i)
-    measurement_[i] += rng.normal(measurement_sigma);
+  // x 1.0 is exact: an unscaled measurement draws the same numbers.
+  const double drawn_sigma = measurement_sigma * noise_scale;
+  for (int i = 0; i < nx_; ++i) measurement_[i] += rng.normal(drawn_sigma);
   if (!estimate) return;
   if (!filter_ready_) {
     filter_.reset(measurement_, measurement_sigma, control_sigma, angular_);
@@ -200,9 +202,10 @@ void SimAgent::measure(RandomStream& rng, double measurement_sigma,
   }
 }
 
-void SimAgent::apply(const VecN& u, RandomStream& rng, double control_sigma) {
+void SimAgent::apply(const VecN& u, RandomStream& rng, double control_sigma,
+                     const VecN* actuated) {
   u_last_ = u;
-  VecN noisy = u;
+  VecN noisy = actuated != nullptr ? *actuated : u;
   for (int i = 0; i < nu_; ++i) noisy[i] += rng.normal(control_sigma);
   rk4(&x_, noisy);
   clip_state(&x_);

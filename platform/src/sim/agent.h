@@ -65,12 +65,18 @@ class SimAgent {
   /// Measures the true state with noise and, when `estimate`, updates the
   /// estimate; the first such call initialises the filter (x_est0 = first
   /// measurement). Without `estimate` (nobody reads it: controllers on the
-  /// true state) only the measurement is drawn.
+  /// true state) only the measurement is drawn. `noise_scale`: the noise
+  /// drawn has noise_scale x measurement_sigma while the filter assumes
+  /// measurement_sigma (a sensor noisier than its model).
   void measure(RandomStream& rng, double measurement_sigma,
-               double control_sigma, bool estimate = true);
+               double control_sigma, bool estimate = true,
+               double noise_scale = 1.0);
   /// Applies u plus control noise for one frame (RK4 with u held), then
-  /// clips to the state limits and projects onto the admissible set.
-  void apply(const VecN& u, RandomStream& rng, double control_sigma);
+  /// clips to the state limits and projects onto the admissible set. With
+  /// `actuated`, the actuators apply that instead of u (actuation faults),
+  /// while the estimator still predicts with the command u.
+  void apply(const VecN& u, RandomStream& rng, double control_sigma,
+             const VecN* actuated = nullptr);
   /// Adds an obstacle shape that pairs can be measured against and returns
   /// its slot. Slot 0 is always there: a point (a sphere of radius 0).
   int add_obstacle(const ObstacleShape& shape);

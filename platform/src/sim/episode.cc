@@ -11,6 +11,7 @@
 #include "metrics/episode_metrics.h"
 #include "sim/agent.h"
 #include "sim/control_call.h"
+#include "sim/disturbances.h"
 #include "sim/world_entity.h"
 #include "sim/world_limits.h"
 
@@ -90,6 +91,11 @@ struct EpisodeStepper::State {
   bool have_scored_pairs = false;
   Vec3 ee_p, ee_v;
   int t = 0;
+  // The disturbances (Disturbances): the sensing and actuation faults when
+  // any is on, and the factor of g in the controller's model.
+  std::optional<SensingFaults> sensing;
+  std::optional<ActuationFaults> actuation;
+  double g_scale = 1.0;
 };
 
 namespace {
@@ -180,6 +186,17 @@ EpisodeStepper::State::State(const EpisodeRequest& r, Episode* e)
     if (crowd) trace->set_entity_count(n);
   }
   controller_us.reserve(frames);
+  const Disturbances& dist = opt.disturbances;
+  if (dist.view()) {
+    std::vector<bool> humans(n);
+    for (int k = 0; k < n; ++k)
+      humans[k] =
+          entities[k]->kind() == bis::v1::EntityResult::REPLAYED_HUMAN ||
+          entities[k]->kind() == bis::v1::EntityResult::INTERACTIVE_HUMAN;
+    sensing.emplace(dist, req.seed, std::move(humans));
+  }
+  if (dist.actuation()) actuation.emplace(dist, req.seed, dt, nu);
+  g_scale = dist.g_scale();
 }
 
 void EpisodeStepper::State::prepare() {
@@ -202,7 +219,8 @@ void EpisodeStepper::State::prepare() {
   // With the true state feeding the controllers (GROUND_TRUTH) no estimate
   // is read, so no filter runs: the robot's noisy measurement is still drawn
   // (u0 is computed from it), the humans' are not needed.
-  robot.measure(rng, sigma_m, sigma_u, !opt.ground_truth);
+  robot.measure(rng, sigma_m, sigma_u, !opt.ground_truth,
+                opt.disturbances.noise_scale());
 
   // 3. What the robot's side observes of every entity, and the pairs: the
   // true ones (scored) and the observed ones (the controller's).
@@ -214,8 +232,20 @@ void EpisodeStepper::State::prepare() {
                        view.acceleration};
   }
   robot.measure_pairs(robot.state(), true_targets.data(), n, true_pairs.data());
-  const VecN& x_view = opt.ground_truth ? robot.state() : robot.estimate();
-  robot.measure_pairs(x_view, view_targets.data(), n, view_pairs.data());
+  // What the controller is told of the robot itself, and what u0 is
+  // computed from.
+  const VecN* x_view = opt.ground_truth ? &robot.state() : &robot.estimate();
+  const VecN* x_ref =
+      opt.ground_truth ? &robot.last_measurement() : &robot.estimate();
+  const PairTarget* seen = view_targets.data();
+  if (sensing) {
+    // Sensing faults (bias, delay, dropout) change all of that at once.
+    const ViewFrame& v = sensing->filter(t, *x_view, *x_ref, view_targets);
+    x_view = &v.x_view;
+    x_ref = &v.x_ref;
+    seen = v.targets.data();
+  }
+  robot.measure_pairs(*x_view, seen, n, view_pairs.data());
   // The controller gets every pair, nearest first (the copies point into
   // view_pairs' buffers, which stay put).
   order_by_distance(view_pairs.data(), n, &order);
@@ -224,13 +254,14 @@ void EpisodeStepper::State::prepare() {
   // 4. Reference control from the robot's observation of itself, then the
   // safe control.
   call.u0.resize(nu);
-  const VecN& x_ref =
-      opt.ground_truth ? robot.last_measurement() : robot.estimate();
-  robot.model().reference_control(x_ref.data(), robot.goals().position().data(),
-                                  robot.goals().velocity().data(),
-                                  call.u0.data());
-  prepare_call(robot, x_view, dt, call_pairs.data(), static_cast<uint32_t>(n),
+  robot.model().reference_control(
+      x_ref->data(), robot.goals().position().data(),
+      robot.goals().velocity().data(), call.u0.data());
+  prepare_call(robot, *x_view, dt, call_pairs.data(), static_cast<uint32_t>(n),
                &call);
+  // Model mismatch: the controller's g only (the world and the estimators
+  // use the model's own).
+  if (g_scale != 1.0) call.g *= g_scale;
 }
 
 void EpisodeStepper::State::control() {
@@ -268,7 +299,10 @@ void EpisodeStepper::State::complete() {
   }
 
   // 6. Apply the controls (plus control noise) for one frame.
-  robot.apply(u_applied, rng, sigma_u);
+  // Actuation faults (delay, lag, extra noise) change what the actuators
+  // apply, not what the estimator predicts with.
+  robot.apply(u_applied, rng, sigma_u,
+              actuation ? &actuation->actuate(u_applied) : nullptr);
   for (int k = 0; k < n; ++k) entities[k]->apply();
   for (int k = 0; k < n; ++k) {
     scored_d[k] = true_pairs[k].pair.distance;

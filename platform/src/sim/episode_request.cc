@@ -29,6 +29,7 @@ EpisodeOptions scaled_for(const bis::v1::Scenario& scenario,
   options.goal_speed *= f;
   options.safe_distance *= f;
   options.score_distance *= f;
+  options.disturbances.measurement_bias *= f;
   return options;
 }
 
@@ -39,6 +40,8 @@ EpisodeOptions episode_options(const bis::v1::Options& options) {
   out.interactive = options.human_mode() == bis::v1::Options::INTERACTIVE;
   out.bis_lookahead = options.frame_timing() == bis::v1::Options::BIS_LOOKAHEAD;
   out.trace = options.trace();
+  out.disturbances =
+      disturbances_from(options.disturbances(), "options.disturbances");
   check_options(out);
   return out;
 }

@@ -12,6 +12,7 @@
 #include "bis/scenario.pb.h"
 #include "loader/params.h"
 #include "loader/plugin_registry.h"
+#include "sim/disturbances.h"
 
 namespace bis::host {
 
@@ -52,10 +53,14 @@ struct EpisodeOptions {
   /// (MetricOptions).
   double safe_distance = 1.0;
   double score_distance = 2.0;
+  /// The episode's disturbances and faults (Options.disturbances, then a
+  /// configuration's own; see sim/disturbances.h); all off by default.
+  Disturbances disturbances;
 };
 
 /// `options` for an episode in `scenario`: the benchmark's own lengths
-/// (goal_distance, goal_speed, safe_distance, score_distance) multiplied by
+/// (goal_distance, goal_speed, safe_distance, score_distance and the
+/// disturbances' measurement_bias) multiplied by
 /// the scenario's length_scale. A length_scale of 0 (unset) or 1 returns
 /// `options` as it is, so an unscaled world's episodes are the same bit for
 /// bit. Every episode's options pass through here (EpisodeStepper). Throws

@@ -6,6 +6,7 @@
 
 #include "loader/instances.h"
 #include "sim/control_call.h"
+#include "sim/disturbances.h"
 #include "sim/kalman_filter.h"
 
 namespace bis::host {
@@ -40,11 +41,15 @@ class Human : public WorldEntity {
         dt_(s.dt),
         sigma_m_(s.sigma_m),
         sigma_u_(s.sigma_u),
+        noise_scale_(s.options->disturbances.noise_scale()),
         rng_(rng) {}
 
   const EpisodeOptions& opt_;
   bool planar_;
   double dt_, sigma_m_, sigma_u_;
+  // The robot's measurements of the human draw noise_scale_ x sigma_m_
+  // (Disturbances.measurement_noise_scale); its filter assumes sigma_m_.
+  double noise_scale_;
   RandomStream* rng_;
 };
 
@@ -57,7 +62,9 @@ class ReplayedHuman : public Human {
   ReplayedHuman(const bis::v1::Agent& agent, int index, const EntitySetup& s,
                 RandomStream* rng)
       : Human(agent, index, EntityResult::REPLAYED_HUMAN, s, rng),
-        agent_(agent) {
+        agent_(agent),
+        speed_(s.options->disturbances.speed_factor()),
+        p0_(to_vec(agent.initial().position(), s.planar)) {
     if (agent.recorded_size() <
         static_cast<int>(s.request->scenario->frame_count()))
       throw std::invalid_argument(
@@ -123,8 +130,16 @@ class ReplayedHuman : public Human {
   Row row(int r) const {
     const bis::v1::PointState& s =
         r < 0 ? agent_.initial() : agent_.recorded(r);
-    return {to_vec(s.position(), planar_), to_vec(s.velocity(), planar_),
+    Row out{to_vec(s.position(), planar_), to_vec(s.velocity(), planar_),
             to_vec(s.acceleration(), planar_)};
+    if (speed_ != 1.0) {
+      // Disturbances.human_speed_factor: the recording's motion s times as
+      // fast, its path stretched about the start to stay consistent.
+      out.position = p0_ + speed_ * (out.position - p0_);
+      out.velocity *= speed_;
+      out.command *= speed_;
+    }
+    return out;
   }
   // Measures row r with noise and updates the estimate; the first call
   // initialises the filter, later ones predict from the last estimate with
@@ -132,9 +147,10 @@ class ReplayedHuman : public Human {
   void measure(int r) {
     const Row now = row(r);
     VecN z(6);
+    const double drawn_sigma = sigma_m_ * noise_scale_;  // x 1.0 is exact
     for (int i = 0; i < 3; ++i) {
-      z[i] = now.position[i] + rng_->normal(sigma_m_);
-      z[3 + i] = now.velocity[i] + rng_->normal(sigma_m_);
+      z[i] = now.position[i] + rng_->normal(drawn_sigma);
+      z[3 + i] = now.velocity[i] + rng_->normal(drawn_sigma);
     }
     if (planar_) z[2] = z[5] = 0.0;
     if (!ready_) {
@@ -156,6 +172,8 @@ class ReplayedHuman : public Human {
   }
 
   const bis::v1::Agent& agent_;
+  double speed_;  // Disturbances.speed_factor()
+  Vec3 p0_;       // the initial position, about which the path stretches
   MatN a_, b_;
   KalmanFilter filter_;
   bool ready_ = false;
@@ -185,11 +203,20 @@ class InteractiveHuman : public Human {
     // A radius of 0 keeps the model's own defaults, the one-human world.
     ParamSet params;
     if (agent.radius() > 0) params.add({"radius", agent.radius(), ""});
+    ParamSet policy_params = plugins.policy_params;
+    const double speed = opt_.disturbances.speed_factor();
+    if (speed != 1.0) {
+      // Disturbances.human_speed_factor: the ball's speed and acceleration
+      // limits and the policy's acceleration, all s times.
+      for (const char* bound : {"max_speed", "max_acceleration"})
+        params = with_scaled_param(*model, params, bound, speed, id());
+      policy_params = with_scaled_param(*plugins.policy, policy_params,
+                                        "max_acceleration", speed, id());
+    }
     human_ = std::make_unique<SimAgent>(*model, params, dt_);
     safety_ = std::make_unique<Controller>(*plugins.controller,
                                            plugins.controller_params);
-    policy_ =
-        std::make_unique<AgentPolicy>(*plugins.policy, plugins.policy_params);
+    policy_ = std::make_unique<AgentPolicy>(*plugins.policy, policy_params);
     VecN hx = VecN::Zero(human_->state_dim());
     const int half = human_->state_dim() / 2;
     const Vec3 p0 = to_vec(agent.initial().position(), planar_);
@@ -234,7 +261,7 @@ class InteractiveHuman : public Human {
                               ? Vec3::Zero()
                               : Vec3((truth_.velocity - prev_velocity_) / dt_);
     } else {
-      human_->measure(*rng_, sigma_m_, sigma_u_);
+      human_->measure(*rng_, sigma_m_, sigma_u_, true, noise_scale_);
       human_->end_effector(human_->estimate(), &view.position, &view.velocity);
       // The command the human applied last frame, which the robot's
       // estimator of the human predicted with (see ReplayedHuman); this
