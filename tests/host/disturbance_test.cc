@@ -502,6 +502,28 @@ TEST(DisturbanceCli, RunRecordsItsDisturbancesAndRefusesBadOnes) {
             "ball3d/ssa/disturb{dropout_probability=0.2,"
             "control_delay_frames=1}");
   EXPECT_EQ(r.configurations(0).disturbances().control_delay_frames(), 1u);
+  // Worker processes run the same disturbed episodes (they rebuild the
+  // configuration from Configuration.disturbances), and those differ from
+  // undisturbed ones.
+  for (const std::string& run : {"isolated", "plain"}) {
+    const auto r = bis::testing::run_bis(
+        "run --robot=ball3d --controller=ssa --force --out=" + dir + "/" + run +
+        ".binpb" +
+        (run == "isolated" ? " --isolate --disturbance=dropout_probability=0.2 "
+                             "--disturbance=control_delay_frames=1"
+                           : ""));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  bis::v1::ResultFile isolated, plain;
+  read_proto(dir + "/isolated.binpb", &isolated);
+  read_proto(dir + "/plain.binpb", &plain);
+  ASSERT_EQ(isolated.episodes_size(), r.episodes_size());
+  for (int i = 0; i < r.episodes_size(); ++i) {
+    EXPECT_EQ(serialize_deterministic(isolated.episodes(i).metrics()),
+              serialize_deterministic(r.episodes(i).metrics()));
+    EXPECT_NE(serialize_deterministic(plain.episodes(i).metrics()),
+              serialize_deterministic(r.episodes(i).metrics()));
+  }
   const auto bad = bis::testing::run_bis(
       "run --robot=ball3d --controller=ssa --disturbance=dropout=0.2 --out=" +
       dir + "/bad.binpb");
