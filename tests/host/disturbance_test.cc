@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "io/proto_io.h"
 #include "loader/plugin_registry.h"
 #include "report/config_labels.h"
+#include "results/provenance.h"
 #include "results/result_merge.h"
 #include "run/run_plan.h"
 #include "sim/disturbances.h"
@@ -485,6 +487,51 @@ TEST(DisturbancePlan, DisturbancesKeyLabelsAndMerges) {
             2u);
   EXPECT_THROW(append_configurations(&merged, result_skeleton(second), "again"),
                std::exception);
+}
+
+// An experiment file with disturbance axes, swept whole and in shards:
+// the merged shards are the whole sweep, and its configurations carry their
+// disturbances.
+TEST(DisturbanceCli, SweptAxesShardAndMergeLikeAnyGrid) {
+  const std::string dir = bis::testing::scratch_dir("disturbance_sweep");
+  const std::string experiment = dir + "/disturbed.experiment";
+  std::ofstream(experiment)
+      << "name: \"disturbed\"\nscenarios: \"" << BIS_SOURCE_DIR
+      << "/scenarios/smoke\"\nrobots { plugin: \"ball3d\" }\n"
+      << "controllers { plugin: \"ssa\" }\n"
+      << "options { disturbances { measurement_noise_scale: 2 } }\n"
+      << "disturbances { name: \"control_delay_frames\" values: [0, 3] }\n"
+      << "disturbances { name: \"dropout_probability\" values: [0, 0.3] }\n";
+  const auto whole =
+      bis::testing::run_bis("sweep --quiet --experiment=" + experiment +
+                            " --out=" + dir + "/whole.binpb");
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  for (int i = 0; i < 2; ++i) {
+    const auto r = bis::testing::run_bis(
+        "sweep --quiet --experiment=" + experiment +
+        " --shard=" + std::to_string(i) + "/2 --out=" + dir + "/part" +
+        std::to_string(i) + ".binpb");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  const auto m =
+      bis::testing::run_bis("merge " + dir + "/part1.binpb " + dir +
+                            "/part0.binpb --out=" + dir + "/merged.binpb");
+  ASSERT_EQ(m.exit_code, 0) << m.output;
+  bis::v1::ResultFile a, b;
+  read_proto(dir + "/whole.binpb", &a);
+  read_proto(dir + "/merged.binpb", &b);
+  EXPECT_EQ(serialize_deterministic(deterministic_content(a)),
+            serialize_deterministic(deterministic_content(b)));
+  ASSERT_EQ(a.configurations_size(), 4);
+  EXPECT_EQ(a.configurations(3).id(),
+            "ball3d/ssa/disturb{measurement_noise_scale=2,"
+            "dropout_probability=0.3,control_delay_frames=3}");
+  EXPECT_EQ(a.configurations(0).disturbances().measurement_noise_scale(), 2);
+  // Each point ran with its own disturbances: no two agree.
+  std::set<std::string> metrics;
+  for (int c = 0; c < 4; ++c)
+    metrics.insert(serialize_deterministic(a.aggregates(c).mean()));
+  EXPECT_EQ(metrics.size(), 4u);
 }
 
 TEST(DisturbanceCli, RunRecordsItsDisturbancesAndRefusesBadOnes) {
