@@ -130,4 +130,5 @@ endif()
 # What controllers are told about the human under estimation and
 # frame_timing (GROUND_TRUTH, BIS_LOOKAHEAD).
 bis_add_host_test(host_bis_semantics_test SOURCES bis_semantics_test.cc)
-bis_add_host_test(host_disturbance_test SOURCES disturbance_test.cc)
+bis_add_host_test(host_disturbance_test
+                  SOURCES disturbance_test.cc disturbance_plan_test.cc)
