@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <thread>
 
 #include "command.h"
@@ -29,9 +30,7 @@ namespace bis::tools {
 
 int run_run(const std::vector<std::string>& raw_args) {
   std::vector<std::string> args = raw_args;
-  const auto params = take_repeated_flag(&args, "param");
-  const auto robot_params = take_repeated_flag(&args, "robot_param");
-  const auto human_params = take_repeated_flag(&args, "human_param");
+  const RepeatedFlags flags = take_repeated_flags(&args);
   if (!args.empty()) {
     std::fprintf(stderr, "bis run: unexpected argument '%s'\n",
                  args[0].c_str());
@@ -46,8 +45,7 @@ int run_run(const std::vector<std::string>& raw_args) {
                                1u, std::thread::hardware_concurrency()));
     const host::ExecuteOptions exec = execution_options(FLAGS_plugins, jobs);
     auto registry = host::load_plugins(FLAGS_plugins);
-    host::RunPlan plan = single_configuration_plan(
-        registry, params, robot_params, human_params, FLAGS_trace);
+    host::RunPlan plan = single_configuration_plan(registry, flags, FLAGS_trace);
     plan.experiment = "run";
     std::error_code ec;
     if (!FLAGS_force && std::filesystem::exists(FLAGS_out, ec))

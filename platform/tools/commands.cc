@@ -10,7 +10,8 @@ const std::vector<Command>& commands() {
        &run_plugins},
       {"run", "run one robot model with one controller on scenarios",
        "bis run --scenario=FILE|DIR --robot=NAME --controller=NAME "
-       "[--param name=value ...] [--human=passive|interactive|adversarial "
+       "[--param name=value ...] [--disturbance name=value ...] "
+       "[--human=passive|interactive|adversarial "
        "[--human_policy=NAME --human_param name=value ...]] [--trace] "
        "[--out=FILE]",
        "tools/cmd_run.cc",
@@ -39,6 +40,7 @@ const std::vector<Command>& commands() {
       {"falsify",
        "search for a plausible human that makes a configuration collide",
        "bis falsify (--robot=NAME --controller=NAME [--param name=value ...] "
+       "[--disturbance name=value ...] "
        "[--scenario=FILE|DIR] | --experiment=FILE) --out=DIR "
        "[--optimizer=cmaes|random] [--budget=N] [--seed=K] "
        "[--max_deviation=M] [--objective=distance|deviation] [--jobs=N] "

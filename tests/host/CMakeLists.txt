@@ -141,3 +141,6 @@ bis_add_host_test(host_falsify_test SOURCES falsify_search_test.cc
                   falsify_cli_test.cc
                   LABELS falsify)
 target_link_libraries(host_falsify_test PRIVATE bis_falsify Pagmo::pagmo)
+
+bis_add_host_test(host_disturbance_test
+                  SOURCES disturbance_test.cc disturbance_plan_test.cc)

@@ -2,6 +2,7 @@
 
 #include "io/proto_io.h"
 #include "scenario/scenario_set.h"
+#include "sim/disturbances.h"
 
 namespace bis::host {
 
@@ -75,6 +76,14 @@ std::string reproduce_command(const bis::v1::Configuration& config,
     cmd += " --robot_param " + p.name() + "=" + value(p);
   for (const auto& p : config.controller_params())
     cmd += " --param " + p.name() + "=" + value(p);
+  if (config.has_disturbances()) {
+    const Disturbances d =
+        disturbances_from(config.disturbances(), "configuration");
+    for (const std::string& name : disturbance_names())
+      if (disturbance_value(d, name) != 0)
+        cmd += " --disturbance " + name + "=" +
+               format_value(disturbance_value(d, name));
+  }
   if (options.estimation() == bis::v1::Options::GROUND_TRUTH)
     cmd += " --estimation=ground_truth";
   if (options.safety_score() == bis::v1::Options::PAPER)
