@@ -27,6 +27,7 @@ add_library(bis_host STATIC
   analysis/uncertainty.cc
   analysis/uncertainty_samples.cc
   analysis/worst_case.cc
+  analysis/degradation.cc
   analysis/equal_safety.cc
   analysis/equal_safety_report.cc
   analysis/resampling.cc

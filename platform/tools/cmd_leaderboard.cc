@@ -2,8 +2,6 @@
 // track (the reproduction of Table I, then the platform's own track), every
 // score with its uncertainty, and any third party's method joined in.
 #include <gflags/gflags.h>
-#include <google/protobuf/text_format.h>
-#include <google/protobuf/util/json_util.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -11,12 +9,13 @@
 #include <optional>
 
 #include "analysis/track_report.h"
-#include "bis/leaderboard.pb.h"
 #include "command.h"
 #include "io/proto_io.h"
 #include "io/safe_file.h"
+#include "leaderboard_files.h"
 #include "results/result_format.h"
 #include "results/result_merge.h"
+#include "robustness_track.h"
 
 DECLARE_string(plugins);
 DECLARE_bool(force);
@@ -48,9 +47,13 @@ DEFINE_string(contender_results, "",
 DEFINE_string(tracks, "table1,paper",
               "Bundled tracks when no --experiment is given: comma-separated "
               "names of scenarios/NAME.experiment (table1, paper, crowd, "
-              "interactive, efficiency, arms, paper_bis), or 'all' for "
-              "table1, paper, crowd, interactive, efficiency and arms. Each "
-              "track's result is cached in --results like the headline ones");
+              "interactive, efficiency, arms, paper_bis, robustness), or "
+              "'all' for table1, paper, crowd, interactive, efficiency, arms "
+              "and robustness. Each track's result is cached in --results "
+              "like the headline ones. robustness: the worst case "
+              "(falsification) and disturbance ladders of every method at "
+              "its Table I configuration, in --results/robustness; once it "
+              "is cached, the Table I track shows a worst-case column");
 DEFINE_int32(resamples, 2000,
              "Bootstrap resamples of the scenarios (1 to 1000000)");
 DEFINE_int32(splits, 200,
@@ -102,87 +105,6 @@ Outputs outputs(size_t tracks) {
   return o;
 }
 
-// The files bis leaderboard writes besides results, each recognised by how
-// it begins (or, for the JSON, by what it is), so that a rerun refreshes
-// them and nothing else is replaced without --force. Recognising the
-// beginning it has always written (rather than a new marker) keeps the
-// published results/leaderboard.md and .json refreshable as they are.
-enum class Output { kMarkdown, kJson, kReport, kExperiment };
-
-constexpr char kReportOpening[] =
-    "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-    "<title>bis report: ";
-constexpr char kExperimentOpening[] = "# Written by bis leaderboard: ";
-
-bool starts_with(const std::string& text, const std::string& prefix) {
-  return text.compare(0, prefix.size(), prefix) == 0;
-}
-
-bool written_by_leaderboard(const fs::path& path, Output kind) {
-  switch (kind) {
-    case Output::kMarkdown: {
-      // tracks_markdown of no track: the heading and the explanation that
-      // every leaderboard begins with.
-      const std::string opening = host::tracks_markdown({});
-      return starts_with(host::read_head(path, opening.size()), opening);
-    }
-    case Output::kJson: {
-      bis::v1::Leaderboard board;
-      return google::protobuf::util::JsonStringToMessage(
-                 host::read_head(path, host::kMaxInputBytes), &board)
-                 .ok() &&
-             board.tracks_size() > 0;
-    }
-    case Output::kReport:
-      return starts_with(host::read_head(path, sizeof kReportOpening),
-                         kReportOpening);
-    case Output::kExperiment:
-      return starts_with(host::read_head(path, sizeof kExperimentOpening),
-                         kExperimentOpening);
-  }
-  return false;
-}
-
-// Refuses, unless --force, to replace at `path` anything bis leaderboard did
-// not write: another file, a link (even to a file it wrote) or a folder.
-void check_replaceable(const fs::path& path, Output kind) {
-  std::error_code ec;
-  if (FLAGS_force || !fs::exists(fs::symlink_status(path, ec))) return;
-  if (host::is_plain_file(path) && written_by_leaderboard(path, kind)) return;
-  throw host::FileError(path.string() +
-                        ": exists and was not written by bis leaderboard "
-                        "(pass --force to replace it)");
-}
-
-// Writes a track's sweep result where the leaderboard keeps it: replaced
-// when its inputs changed and it was written by a leaderboard; a file from
-// elsewhere is replaced only with --force.
-void store_result(const bis::v1::ResultFile& result, const fs::path& path) {
-  std::error_code ec;
-  if (!fs::exists(fs::symlink_status(path, ec))) {
-    host::write_result(path, result, false);
-    return;
-  }
-  bis::v1::ResultFile old;
-  bool ours = FLAGS_force;
-  try {
-    // A link is never taken for a result the leaderboard wrote.
-    if (!host::is_plain_file(path)) throw host::FileError("not a file");
-    host::read_result(path, &old);
-    ours = ours ||
-           old.provenance().command().find(" leaderboard") != std::string::npos;
-  } catch (const std::exception&) {
-  }
-  if (old.provenance().input_fingerprint() ==
-      result.provenance().input_fingerprint())
-    return;
-  if (!ours)
-    throw host::FileError(path.string() +
-                          ": exists and was not written by bis leaderboard "
-                          "(pass --force to replace it)");
-  host::write_result(path, result, true);
-}
-
 // The contender's controllers on a track: the track's experiment with the
 // contender's controllers (and robot models, where it names any), written
 // beside the results so that the run is reproducible and its result cached.
@@ -212,15 +134,8 @@ std::optional<fs::path> contender_experiment(const fs::path& track_file,
                             .lexically_normal()
                             .string());
   const fs::path path = out.folder / (e.name() + ".experiment");
-  std::string body;
-  google::protobuf::TextFormat::PrintToString(e, &body);
-  const std::string text = "# Written by bis leaderboard: " + c_name +
-                           " on the track " + track.name() + ".\n" + body;
-  // Rewritten only when it changes: its bytes are part of the input
-  // fingerprint, and an unchanged file keeps the cached result valid.
-  check_replaceable(path, Output::kExperiment);
-  if (host::read_head(path, text.size() + 1) != text)
-    host::write_text_file(path, text, true);
+  write_derived_experiment(e, c_name + " on the track " + track.name() + ".",
+                           path, FLAGS_force);
   return path;
 }
 
@@ -241,7 +156,7 @@ std::vector<Track> sweep_tracks(const std::vector<std::string>& experiments,
     if (t.spec.name().empty()) t.spec.set_name(fs::path(path).stem());
     const fs::path result = out.result_of(t.spec.name());
     t.result = sweep_experiment(path, FLAGS_plugins, jobs, result.string());
-    store_result(t.result, result);
+    store_result(t.result, result, FLAGS_force);
     tracks.push_back(std::move(t));
   }
   return tracks;
@@ -266,7 +181,7 @@ void join_contender(const std::string& file, const Outputs& out, int jobs,
     const fs::path result = out.folder / (path->stem().string() + ".binpb");
     const auto extra =
         sweep_experiment(path->string(), FLAGS_plugins, jobs, result.string());
-    store_result(extra, result);
+    store_result(extra, result, FLAGS_force);
     host::append_configurations(&t.result, extra, result.string());
   }
   if (joined == 0)
@@ -357,17 +272,22 @@ int run_leaderboard(const std::vector<std::string>& args) {
   // platform track alone; any other choice of tracks writes files of its own
   // names, so the headline files are never overwritten by it.
   bool headline = false;
+  // The robustness track is not a hybrid-score track: it runs apart.
+  bool robustness = false;
+  const std::string robustness_file =
+      bundled_scenarios_dir() + "/robustness.experiment";
   if (experiments.empty()) {
     const std::vector<std::string> names =
         FLAGS_tracks == "all"
             ? std::vector<std::string>{"table1",      "paper",      "crowd",
-                                       "interactive", "efficiency", "arms"}
+                                       "interactive", "efficiency", "arms",
+                                       "robustness"}
             : split_commas(FLAGS_tracks);
     if (names.empty()) {
       std::fprintf(stderr,
                    "bis leaderboard: --tracks: expected 'all' or track names "
                    "(table1, paper, crowd, interactive, efficiency, arms, "
-                   "paper_bis)\n");
+                   "paper_bis, robustness)\n");
       return kExitUsage;
     }
     for (size_t i = 0; i < names.size(); ++i) {
@@ -383,11 +303,15 @@ int run_leaderboard(const std::vector<std::string>& args) {
         std::fprintf(stderr,
                      "bis leaderboard: --tracks: no bundled track '%s' (%s "
                      "does not exist); expected table1, paper, crowd, "
-                     "interactive, efficiency, arms or paper_bis\n",
+                     "interactive, efficiency, arms, paper_bis or "
+                     "robustness\n",
                      n.c_str(), file.c_str());
         return kExitUsage;
       }
-      experiments.push_back(file);
+      if (n == "robustness")
+        robustness = true;
+      else
+        experiments.push_back(file);
     }
     headline = names == std::vector<std::string>{"table1", "paper"};
   }
@@ -397,14 +321,16 @@ int run_leaderboard(const std::vector<std::string>& args) {
     if (FLAGS_splits < 0)
       throw std::invalid_argument("--splits: expected 0 or more");
     const int jobs = jobs_or_cores(FLAGS_jobs);
-    const Outputs out = outputs(experiments.size());
+    const Outputs out = outputs(std::max<size_t>(1, experiments.size()));
     // Other experiments than the headline ones write files of their own
     // names into a shared results folder, so the headline leaderboard and
     // report are never overwritten by a custom one.
     const std::vector<std::string> names = track_names(experiments);
     std::string suffix;
-    if (!headline && !out.single_result)
+    if (!headline && !out.single_result) {
       for (const auto& n : names) suffix += (suffix.empty() ? "_" : "+") + n;
+      if (robustness) suffix += suffix.empty() ? "_robustness" : "+robustness";
+    }
     const fs::path markdown =
         FLAGS_markdown.empty() ? out.folder / ("leaderboard" + suffix + ".md")
                                : fs::path(FLAGS_markdown);
@@ -417,9 +343,18 @@ int run_leaderboard(const std::vector<std::string>& args) {
                      ? markdown.parent_path() / ("report" + suffix + ".html")
                      : fs::path(FLAGS_report));
     // Checked before anything runs, so a refusal costs no sweep.
-    check_replaceable(markdown, Output::kMarkdown);
-    check_replaceable(json, Output::kJson);
-    for (const auto& r : report_files) check_replaceable(r, Output::kReport);
+    check_replaceable(markdown, Output::kMarkdown, FLAGS_force);
+    // A leaderboard of no hybrid track (the robustness track alone) has no
+    // JSON: that holds tracks.
+    if (!experiments.empty())
+      check_replaceable(json, Output::kJson, FLAGS_force);
+    for (const auto& r : report_files)
+      check_replaceable(r, Output::kReport, FLAGS_force);
+    // First, so that the worst-case column below reads its fresh result.
+    std::optional<RobustnessTrack> robust;
+    if (robustness)
+      robust = run_robustness_track(robustness_file, out.folder, FLAGS_plugins,
+                                    jobs, FLAGS_force, FLAGS_resamples);
     std::vector<Track> tracks = sweep_tracks(experiments, out, jobs);
     if (!FLAGS_contender.empty())
       join_contender(FLAGS_contender, out, jobs, &tracks);
@@ -429,13 +364,27 @@ int run_leaderboard(const std::vector<std::string>& args) {
     host::UncertaintyOptions stats;
     stats.resamples = FLAGS_resamples;
     stats.splits = FLAGS_splits;
+    // The worst-case column: only from a cached robustness result that is
+    // current (this binary, plugins and files) and of the track's world.
+    const std::string robust_fingerprint =
+        fs::is_regular_file(robustness_file) && !tracks.empty()
+            ? robustness_fingerprint(robustness_file, FLAGS_plugins)
+            : std::string();
     std::vector<host::TrackAnalysis> analyses;
-    for (const auto& t : tracks)
+    for (const auto& t : tracks) {
       analyses.push_back(host::analyze_track(
           t.result, t.spec.title().empty() ? t.spec.name() : t.spec.title(),
           t.spec.paper_table(), stats));
-    host::write_text_file(markdown, host::tracks_markdown(analyses), true);
-    host::write_text_file(json, host::leaderboard_json(analyses), true);
+      if (!robust_fingerprint.empty())
+        analyses.back().worst_case =
+            cached_worst_case(out.folder, robust_fingerprint, t.result);
+    }
+    host::write_text_file(markdown,
+                          host::tracks_markdown(analyses) +
+                              (robust ? robustness_markdown(*robust) : ""),
+                          true);
+    if (!experiments.empty())
+      host::write_text_file(json, host::leaderboard_json(analyses), true);
     const std::vector<std::string> reports =
         write_reports(tracks, report_files, stats);
     std::printf(
@@ -448,12 +397,19 @@ int run_leaderboard(const std::vector<std::string>& args) {
         stats.resamples);
     for (const auto& a : analyses)
       std::printf("\n%s", host::track_text(a).c_str());
+    if (robust) std::printf("\n%s", robustness_text(*robust).c_str());
     std::printf("\n");
     for (const auto& t : tracks)
       std::printf("result: %s\n",
                   out.result_of(t.spec.name()).string().c_str());
-    std::printf("leaderboard: %s, %s\n", markdown.string().c_str(),
-                json.string().c_str());
+    if (robust)
+      std::printf("result: %s\n",
+                  (robust->folder / "falsification.binpb").string().c_str());
+    if (experiments.empty())
+      std::printf("leaderboard: %s\n", markdown.string().c_str());
+    else
+      std::printf("leaderboard: %s, %s\n", markdown.string().c_str(),
+                  json.string().c_str());
     for (const auto& r : reports) std::printf("report: %s\n", r.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bis leaderboard: %s\n", e.what());

@@ -45,7 +45,8 @@ int run_run(const std::vector<std::string>& raw_args) {
                                1u, std::thread::hardware_concurrency()));
     const host::ExecuteOptions exec = execution_options(FLAGS_plugins, jobs);
     auto registry = host::load_plugins(FLAGS_plugins);
-    host::RunPlan plan = single_configuration_plan(registry, flags, FLAGS_trace);
+    host::RunPlan plan =
+        single_configuration_plan(registry, flags, FLAGS_trace);
     plan.experiment = "run";
     std::error_code ec;
     if (!FLAGS_force && std::filesystem::exists(FLAGS_out, ec))

@@ -217,7 +217,8 @@ int main(int argc, char** argv) {
   // Repeatable flags are taken out before gflags, which keeps only the last.
   std::vector<std::string> rest = args;
   std::vector<std::string> repeated;
-  for (const char* name : {"param", "robot_param", "human_param", "disturbance"}) {
+  for (const char* name :
+       {"param", "robot_param", "human_param", "disturbance"}) {
     for (auto& v : take_repeated_flag(&rest, name))
       repeated.push_back("--" + std::string(name) + "=" + v);
   }

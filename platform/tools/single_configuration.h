@@ -28,8 +28,7 @@ RepeatedFlags take_repeated_flags(std::vector<std::string>* args);
 /// Throws (std::invalid_argument, FileError) naming the flag or file for
 /// anything unusable.
 host::RunPlan single_configuration_plan(const host::PluginRegistry& registry,
-                                        const RepeatedFlags& flags,
-                                        bool trace);
+                                        const RepeatedFlags& flags, bool trace);
 
 }  // namespace bis::tools
 

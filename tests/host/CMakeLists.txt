@@ -116,7 +116,8 @@ if(NOT BIS_SANITIZE)
 endif()
 bis_add_host_test(host_episode_test SOURCES episode_test.cc)
 # bis leaderboard: tracks, statistics, contenders (the example controller).
-bis_add_host_test(host_leaderboard_test SOURCES leaderboard_test.cc)
+bis_add_host_test(host_leaderboard_test SOURCES leaderboard_test.cc
+                  robustness_track_test.cc)
 # bis leaderboard with baselines: the equal-safety section in every output.
 bis_add_host_test(host_equal_safety_leaderboard_test
                   SOURCES equal_safety_leaderboard_test.cc)
@@ -143,4 +144,5 @@ bis_add_host_test(host_falsify_test SOURCES falsify_search_test.cc
 target_link_libraries(host_falsify_test PRIVATE bis_falsify Pagmo::pagmo)
 
 bis_add_host_test(host_disturbance_test
-                  SOURCES disturbance_test.cc disturbance_plan_test.cc)
+                  SOURCES disturbance_test.cc disturbance_plan_test.cc
+                  degradation_test.cc)

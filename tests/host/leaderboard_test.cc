@@ -221,8 +221,8 @@ TEST(Leaderboard, TracksNameBundledExperiments) {
             "bis leaderboard: --tracks: no bundled track 'crowds' (" +
                 std::string(BIS_SOURCE_DIR) +
                 "/scenarios/crowds.experiment does not exist); expected "
-                "table1, paper, crowd, interactive, efficiency, arms or "
-                "paper_bis\n");
+                "table1, paper, crowd, interactive, efficiency, arms, "
+                "paper_bis or robustness\n");
   EXPECT_FALSE(fs::exists(dir + "/table1.binpb"));
   const auto empty = run_bis("leaderboard --tracks=, --results=" + dir);
   EXPECT_EQ(empty.exit_code, 2);

@@ -10,6 +10,7 @@
 #include "analysis/equal_safety.h"
 #include "analysis/method_analysis.h"
 #include "analysis/uncertainty.h"
+#include "analysis/worst_case.h"
 #include "bis/result.pb.h"
 
 namespace bis::host {
@@ -59,6 +60,10 @@ struct TrackAnalysis {
   std::vector<ModelEqualSafety> equal_safety;
   std::vector<TrackModel> models;
   UncertaintyOptions options;
+  /// Per (model, method) the worst case of a cached falsification run in
+  /// this track's world (bis leaderboard's robustness track); empty: no
+  /// worst-case column.
+  std::vector<WorstCaseRow> worst_case;
 };
 
 /// Analyses `result` (which must outlive the track): trade-off points,

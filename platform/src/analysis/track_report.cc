@@ -117,6 +117,17 @@ int uncertainty_index(const TrackModel& m, const TrackEntry& e) {
   return static_cast<int>(e.uncertainty - m.uncertainty->methods.data());
 }
 
+// The worst-case cell of a method: P(found) with its interval, "-" when the
+// falsification has no row for it.
+std::string worst_case_text(const TrackAnalysis& t, const std::string& robot,
+                            const std::string& method) {
+  for (const auto& r : t.worst_case)
+    if (r.robot == robot && r.method == method)
+      return fixed(r.p_found.value) + " [" + fixed(r.p_found.low) + ", " +
+             fixed(r.p_found.high) + "]";
+  return "-";
+}
+
 }  // namespace
 
 std::vector<size_t> entry_order(const TrackModel& model) {
@@ -138,14 +149,23 @@ std::string track_text(const TrackAnalysis& t) {
       w = std::max(w, e.method->controller_label.size() + 4);
     out += "\n" + pad(m.robot->robot, w) + pad("score", 7, true) + "  " +
            pad("95% interval", 15) + pad("P(null)", 8, true) +
-           pad("P(best)", 9, true) + pad("held-out", 10, true) + "  paper\n";
+           pad("P(best)", 9, true) + pad("held-out", 10, true) + "  " +
+           (t.worst_case.empty() ? std::string("paper")
+                                 : pad("paper", 7) + "  worst case") +
+           "\n";
     for (size_t j : entry_order(m)) {
       const TrackEntry& e = m.entries[j];
       out += pad("  " + e.method->controller_label, w) +
              pad(score_text(e), 7, true) + "  " + pad(interval_text(e), 15) +
              pad(e.uncertainty ? fixed(e.uncertainty->p_null) : "-", 8, true) +
              pad(fixed(p_best(e)), 9, true) + pad(held_out_text(e), 10, true) +
-             "  " + paper_text(e) + "\n";
+             "  " +
+             (t.worst_case.empty()
+                  ? paper_text(e)
+                  : pad(paper_text(e), 7) + "  " +
+                        worst_case_text(t, m.robot->robot,
+                                        e.method->controller_label)) +
+             "\n";
     }
     out += "  " + correlation_line(*m.uncertainty) + "\n";
     out += equal_safety_text(m);
@@ -175,9 +195,18 @@ std::string tracks_markdown(const std::vector<TrackAnalysis>& tracks) {
            "; " + std::to_string(t.options.resamples) +
            " bootstrap resamples, " + std::to_string(t.options.splits) +
            " splits.\n\n";
-    out +=
-        "| model | method | score | 95% interval | P(null) | P(best) | "
-        "held-out | paper |\n|---|---|---:|---|---:|---:|---:|---:|\n";
+    const bool worst = !t.worst_case.empty();
+    if (worst)
+      out +=
+          "Worst case: P(a collision is found) by the cached robustness "
+          "track's falsification of the method's Table I configuration, "
+          "with its 95% Wilson interval (its section below).\n\n";
+    out += std::string(
+               "| model | method | score | 95% interval | P(null) | P(best) | "
+               "held-out | paper |") +
+           (worst ? " worst case |" : "") +
+           "\n|---|---|---:|---|---:|---:|---:|---:|" + (worst ? "---|" : "") +
+           "\n";
     for (const auto& m : t.models) {
       double best = -1;
       for (const auto& e : m.entries) best = std::max(best, p_best(e));
@@ -191,7 +220,13 @@ std::string tracks_markdown(const std::vector<TrackAnalysis>& tracks) {
         out += "| " + m.robot->robot + " | " + e.method->controller_label +
                " | " + score_text(e) + " | " + interval_text(e) + " | " +
                (e.uncertainty ? fixed(e.uncertainty->p_null) : "-") + " | " +
-               pb + " | " + held_out_text(e) + " | " + paper + " |\n";
+               pb + " | " + held_out_text(e) + " | " + paper + " |" +
+               (worst ? " " +
+                            worst_case_text(t, m.robot->robot,
+                                            e.method->controller_label) +
+                            " |"
+                      : "") +
+               "\n";
       }
     }
     out += "\n### Configurations behind the scores\n\n";

@@ -98,7 +98,10 @@ std::string worst_case_markdown(const bis::v1::FalsificationResult& result,
       "Budget " + std::to_string(o.budget()) + " episodes per search (" +
       o.optimizer() + ", " + std::to_string(o.population()) +
       " per batch, seed " + std::to_string(o.seed()) +
-      "). P(found): the share of searches (one per scenario) that found a "
+      "). P(found): the share of searches (" +
+      (o.seeds() > 1 ? std::string("one per scenario and seed")
+                     : std::string("one per scenario")) +
+      ") that found a "
       "collision inside the envelope, with its 95% Wilson interval. Margin: "
       "the median, over the searches that found one, of the least "
       "deviation from the recording among the colliding candidates (an "

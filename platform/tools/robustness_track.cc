@@ -1,0 +1,312 @@
+#include "robustness_track.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "command.h"
+#include "experiment/experiment_plan.h"
+#include "falsify/falsification_run.h"
+#include "io/proto_io.h"
+#include "io/safe_file.h"
+#include "leaderboard_files.h"
+#include "loader/plugin_registry.h"
+#include "results/fingerprint.h"
+#include "results/provenance.h"
+#include "summary.h"
+
+namespace bis::tools {
+namespace fs = std::filesystem;
+
+namespace {
+
+host::FalsificationRequest track_request(const fs::path& folder, int jobs) {
+  host::FalsificationRequest r;
+  r.settings.budget = kRobustnessBudget;
+  r.settings.seed = 1;
+  r.seeds = kRobustnessSeeds;
+  r.out = folder;
+  r.overwrite = true;
+  r.jobs = jobs;
+  return r;
+}
+
+// Sweeps every ladder of the track (each a derived experiment beside the
+// results, swept or reused like a track) and reads its degradation.
+std::vector<host::DegradationRow> run_ladders(const std::string& experiment,
+                                              const fs::path& folder,
+                                              const std::string& plugins,
+                                              int jobs, bool force,
+                                              int resamples) {
+  bis::v1::Experiment base;
+  host::read_proto(experiment, &base);
+  if (base.name().empty()) base.set_name(fs::path(experiment).stem());
+  if (base.disturbances_size() > 0 || base.options().has_disturbances())
+    throw host::FileError(experiment +
+                          ": disturbances: expected none in the robustness "
+                          "track's experiment (its ladders add them)");
+  const fs::path scenarios(base.scenarios());
+  base.set_scenarios(
+      scenarios.is_absolute()
+          ? scenarios.string()
+          : fs::absolute(fs::path(experiment).parent_path() / scenarios)
+                .lexically_normal()
+                .string());
+  std::vector<host::DegradationRow> rows;
+  for (const Ladder& ladder : robustness_ladders()) {
+    bis::v1::Experiment e = base;
+    e.set_name(base.name() + "_" + ladder.disturbance);
+    e.clear_title();
+    auto* axis = e.add_disturbances();
+    axis->set_name(ladder.disturbance);
+    axis->add_values(0);
+    for (double v : ladder.values) axis->add_values(v);
+    const fs::path path =
+        folder / ("ladder_" + std::string(ladder.disturbance) + ".experiment");
+    write_derived_experiment(e,
+                             "the " + std::string(ladder.disturbance) +
+                                 " ladder of the track " + base.name() + ".",
+                             path, force);
+    const fs::path result_path =
+        folder / ("ladder_" + std::string(ladder.disturbance) + ".binpb");
+    const bis::v1::ResultFile result =
+        sweep_experiment(path.string(), plugins, jobs, result_path.string());
+    store_result(result, result_path, force);
+    for (auto& row : host::degradation_rows(result, ladder.disturbance,
+                                            resamples, /*seed=*/1))
+      rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace
+
+const std::vector<Ladder>& robustness_ladders() {
+  static const std::vector<Ladder> ladders = {
+      {"measurement_noise_scale", {2, 4, 8}},
+      {"measurement_delay_frames", {1, 2, 4}},
+      {"dropout_probability", {0.2, 0.5, 0.8}},
+      {"measurement_bias", {0.1, 0.3, 1}},
+      {"control_delay_frames", {1, 2, 4}},
+      {"actuator_lag", {0.05, 0.1, 0.2}},
+      {"control_noise_sigma", {0.1, 0.3, 1}},
+      // Above 1 the controller believes its actuators stronger than they
+      // are, the direction that costs safety.
+      {"model_mismatch_g_scale", {1.5, 2, 3}},
+      {"human_speed_factor", {1.25, 1.5, 2}},
+  };
+  return ladders;
+}
+
+// The track's plan: the experiment on its first kRobustnessScenarios.
+host::RunPlan track_plan(const std::string& experiment,
+                         const host::PluginRegistry& registry) {
+  host::RunPlan plan = host::load_experiment(experiment, registry);
+  if (plan.scenarios.size() > kRobustnessScenarios)
+    plan.scenarios.resize(kRobustnessScenarios);
+  return plan;
+}
+
+std::string robustness_fingerprint(const std::string& experiment,
+                                   const std::string& plugins) {
+  auto registry = host::load_plugins(plugins);
+  return host::input_fingerprint(experiment, track_plan(experiment, registry));
+}
+
+RobustnessTrack run_robustness_track(const std::string& experiment,
+                                     const fs::path& results,
+                                     const std::string& plugins, int jobs,
+                                     bool force, int resamples) {
+  auto registry = host::load_plugins(plugins);
+  host::RunPlan plan = track_plan(experiment, registry);
+  RobustnessTrack track;
+  track.folder = results / plan.experiment;
+  const fs::path result_path = track.folder / "falsification.binpb";
+  const host::InputManifest inputs = host::input_manifest(experiment, plan);
+  const std::string fingerprint = host::fingerprint_of(inputs);
+  host::FalsificationRequest request = track_request(track.folder, jobs);
+  bis::v1::FalsificationOptions wanted =
+      host::settings_record(request.settings, plan.options_message);
+  wanted.set_seeds(request.seeds);
+
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(result_path, ec))) {
+    bis::v1::FalsificationResult old;
+    bool ours = force;
+    try {
+      // A link is never taken for a result the leaderboard wrote.
+      if (!host::is_plain_file(result_path))
+        throw host::FileError("not a file");
+      host::read_proto(result_path, &old);
+      ours = ours || old.provenance().command().find(" leaderboard") !=
+                         std::string::npos;
+    } catch (const std::exception&) {
+    }
+    if (old.provenance().input_fingerprint() == fingerprint &&
+        host::serialize_deterministic(old.options()) ==
+            host::serialize_deterministic(wanted)) {
+      track.falsification = std::move(old);
+      track.rows = host::worst_case_rows(track.falsification);
+      track.reused = true;
+      std::fprintf(stderr, "reusing %s (same inputs)\n", result_path.c_str());
+      track.degradation = run_ladders(experiment, track.folder, plugins, jobs,
+                                      force, resamples);
+      return track;
+    }
+    if (!ours)
+      throw host::FileError(result_path.string() +
+                            ": exists and was not written by bis leaderboard "
+                            "(pass --force to replace it)");
+  }
+  fs::create_directories(track.folder / "counterexamples");
+  const auto t0 = std::chrono::steady_clock::now();
+  Progress progress("falsify " + plan.experiment);
+  track.falsification = host::run_falsification(
+      plan, request, [&](size_t d, size_t n) { progress.update(d, n); });
+  progress.finish();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+          .count();
+  host::fill_provenance(
+      track.falsification.mutable_provenance(),
+      host::plugins_used(registry, host::result_skeleton(plan), plan.human),
+      jobs, command_line(), wall);
+  track.falsification.mutable_provenance()->set_input_fingerprint(fingerprint);
+  host::store_manifest(inputs, track.falsification.mutable_provenance());
+  host::write_proto(result_path, track.falsification, true);
+  track.rows = host::worst_case_rows(track.falsification);
+  track.degradation =
+      run_ladders(experiment, track.folder, plugins, jobs, force, resamples);
+  return track;
+}
+
+std::vector<host::WorstCaseRow> cached_worst_case(
+    const fs::path& results, const std::string& fingerprint,
+    const bis::v1::ResultFile& track) {
+  const fs::path path = results / "robustness" / "falsification.binpb";
+  if (!host::is_plain_file(path)) return {};
+  bis::v1::FalsificationResult f;
+  try {
+    host::read_proto(path, &f);
+  } catch (const std::exception&) {
+    return {};
+  }
+  // Made by this binary with these plugins and files, else stale.
+  if (f.provenance().input_fingerprint() != fingerprint) return {};
+  // Its world must be the track's: the same options, scenarios among the
+  // track's (by name; the input fingerprints already bind the files).
+  bis::v1::Options a = f.options().options(), b = track.options();
+  a.clear_trace();
+  b.clear_trace();
+  if (host::serialize_deterministic(a) != host::serialize_deterministic(b))
+    return {};
+  const std::set<std::string> names(track.scenarios().begin(),
+                                    track.scenarios().end());
+  for (const auto& s : f.searches())
+    if (names.count(s.base_scenario()) == 0) return {};
+  return host::worst_case_rows(f);
+}
+
+// Per model and method, the counterexample of the search with the least
+// margin (the human closest to its recording that still collides), with
+// the commands that reproduce and replay it.
+std::string counterexample_list(const RobustnessTrack& t) {
+  std::map<std::pair<std::string, std::string>, const bis::v1::Search*> best;
+  std::vector<std::pair<std::string, std::string>> order;
+  for (const auto& s : t.falsification.searches()) {
+    if (!s.found() || s.counterexamples_size() == 0) continue;
+    const auto key = std::make_pair(s.configuration().robot(),
+                                    s.configuration().controller_label());
+    auto [it, fresh] = best.emplace(key, &s);
+    if (fresh)
+      order.push_back(key);
+    else if (s.robustness_margin() < it->second->robustness_margin())
+      it->second = &s;
+  }
+  if (order.empty()) return "";
+  const std::string dir = t.folder.string();
+  std::string out =
+      "\n### Counterexamples\n\nPer model and method, the collision found "
+      "closest to a recorded human (its margin); each is an ordinary "
+      "scenario file. Reproduce it in `" +
+      dir +
+      "` with the command given (it writes run.binpb), then `bis replay "
+      "run.binpb --episode=0 --out=replay.html` draws it.\n\n"
+      "| model | method | margin (m) | counterexample | reproduce (in " +
+      dir + ") |\n|---|---|---:|---|---|\n";
+  for (const auto& key : order) {
+    const bis::v1::Search& s = *best[key];
+    char margin[32];
+    std::snprintf(margin, sizeof margin, "%.2f", s.robustness_margin());
+    out += "| " + key.first + " | " + key.second + " | " + margin + " | [" +
+           fs::path(s.counterexamples(0)).filename().string() + "](" +
+           (t.folder.filename() / s.counterexamples(0)).string() + ") | `" +
+           s.reproduce() + "` |\n";
+  }
+  return out;
+}
+
+std::string robustness_markdown(const RobustnessTrack& t) {
+  const auto& f = t.falsification;
+  std::string out =
+      "\n## Robustness: each method against a radical human and under "
+      "disturbances (`" +
+      t.folder.filename().string() + "`)\n\n### Worst case\n\n" +
+      std::to_string(f.searches_size()) + " searches (" +
+      std::to_string(kRobustnessScenarios) + " scenarios x " +
+      std::to_string(kRobustnessSeeds) +
+      " seeds per configuration) for a human inside the plausibility "
+      "envelope (docs/worst-case.md) who makes the robot collide.\n\n" +
+      host::worst_case_markdown(f, t.rows) + counterexample_list(t);
+  if (!t.degradation.empty())
+    out +=
+        "\n### Degradation under disturbances\n\nEach disturbance alone "
+        "(docs/worst-case.md, \"Disturbances and faults\"), every method at "
+        "the same configuration, on every scenario of the track; collisions "
+        "per episode with a 95% bootstrap interval over scenarios, and the "
+        "increase at the largest value paired scenario by scenario with the "
+        "undisturbed episodes (common random numbers: the same noise).\n" +
+        host::degradation_markdown(t.degradation);
+  return out;
+}
+
+std::string robustness_text(const RobustnessTrack& t) {
+  std::string out = "Robustness: " + t.folder.filename().string() + " (" +
+                    std::to_string(t.falsification.searches_size()) +
+                    " searches of " + std::to_string(kRobustnessBudget) +
+                    " episodes)\n\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "%-10s %-8s %6s %8s  %-14s %8s\n", "model",
+                "method", "found", "P(found)", "95% interval", "margin");
+  out += line;
+  for (const auto& r : t.rows) {
+    char margin[32] = "-";
+    if (r.found > 0)
+      std::snprintf(margin, sizeof margin, "%.2f", r.margin_median);
+    std::snprintf(line, sizeof line,
+                  "%-10s %-8s %3d/%-2d %8.2f  [%.2f, %.2f]   %8s\n",
+                  r.robot.c_str(), r.method.c_str(), r.found, r.searches,
+                  r.p_found.value, r.p_found.low, r.p_found.high, margin);
+    out += line;
+  }
+  if (!t.degradation.empty()) {
+    out +=
+        "\nCollisions per episode at the largest value of each "
+        "disturbance, the increase over none with its 95% interval "
+        "(all values: the Markdown)\n";
+    for (const auto& r : t.degradation) {
+      const auto& last = r.levels.back();
+      std::snprintf(line, sizeof line,
+                    "%-10s %-8s %-26s %6g: %6.2f  %+.2f [%.2f, %.2f]\n",
+                    r.robot.c_str(), r.method.c_str(), r.disturbance.c_str(),
+                    last.value, last.collisions, last.increase,
+                    last.increase_ci.lo, last.increase_ci.hi);
+      out += line;
+    }
+  }
+  return out;
+}
+
+}  // namespace bis::tools

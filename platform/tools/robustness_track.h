@@ -1,0 +1,80 @@
+// bis leaderboard's robustness track (`--tracks=robustness`): every method
+// at its Table I configuration (scenarios/robustness.experiment) searched
+// with a fixed budget for a radical human (bis falsify), and the worst-case
+// column the headline leaderboard shows when that result is cached.
+#ifndef BIS_TOOLS_ROBUSTNESS_TRACK_H_
+#define BIS_TOOLS_ROBUSTNESS_TRACK_H_
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/degradation.h"
+#include "analysis/worst_case.h"
+#include "bis/falsification.pb.h"
+#include "bis/result.pb.h"
+
+namespace bis::tools {
+
+/// The track's fixed falsification: per configuration the first
+/// kRobustnessScenarios scenarios, kRobustnessSeeds searches each of
+/// kRobustnessBudget episodes (CMA-ES, batches of 16, seeds 1, 2, 3).
+inline constexpr uint32_t kRobustnessScenarios = 10;
+inline constexpr uint32_t kRobustnessSeeds = 3;
+inline constexpr uint32_t kRobustnessBudget = 160;
+
+/// The track's disturbance ladders: each disturbance alone at these values
+/// (and 0, off), every other one off. Chosen to run from barely noticeable
+/// to clearly beyond what a tuned controller is meant to absorb, in the
+/// units of bis.v1.Disturbances (frames at the original's 0.05 s, metres,
+/// seconds, factors).
+struct Ladder {
+  const char* disturbance;
+  std::vector<double> values;
+};
+const std::vector<Ladder>& robustness_ladders();
+
+struct RobustnessTrack {
+  std::filesystem::path folder;  // results/NAME: the results, counterexamples
+  bis::v1::FalsificationResult falsification;
+  std::vector<host::WorstCaseRow> rows;
+  std::vector<host::DegradationRow> degradation;  // ladder by ladder
+  bool reused = false;  // the falsification was cached
+};
+
+/// Runs the track of `experiment` into `results`/NAME (NAME: the
+/// experiment's name): its falsification (falsification.binpb and the
+/// counterexamples), reused when its inputs (input fingerprint) and search
+/// options are the same; and a sweep per ladder (ladder_D.experiment,
+/// derived from `experiment` with the disturbance axis D, and its result
+/// ladder_D.binpb, cached as the tracks' are). A result there that bis
+/// leaderboard did not write is replaced only with `force`. `resamples`:
+/// the scenario bootstrap's, for the degradation intervals.
+RobustnessTrack run_robustness_track(const std::string& experiment,
+                                     const std::filesystem::path& results,
+                                     const std::string& plugins, int jobs,
+                                     bool force, int resamples);
+
+/// The input fingerprint the track's falsification of `experiment` has
+/// when it is current (this binary, these plugins and files).
+std::string robustness_fingerprint(const std::string& experiment,
+                                   const std::string& plugins);
+
+/// The cached falsification in `results`/robustness, when there is one,
+/// it is current (its input fingerprint is `fingerprint`, from
+/// robustness_fingerprint) and it ran in `track`'s world (the same
+/// options, its scenarios among the track's): the rows of a leaderboard's
+/// worst-case column. Empty otherwise.
+std::vector<host::WorstCaseRow> cached_worst_case(
+    const std::filesystem::path& results, const std::string& fingerprint,
+    const bis::v1::ResultFile& track);
+
+/// The track as Markdown (heading, what was run, the worst-case table) and
+/// as terminal text.
+std::string robustness_markdown(const RobustnessTrack& track);
+std::string robustness_text(const RobustnessTrack& track);
+
+}  // namespace bis::tools
+
+#endif  // BIS_TOOLS_ROBUSTNESS_TRACK_H_

@@ -1,0 +1,134 @@
+// bis leaderboard --tracks=robustness end to end: the worst case and the
+// disturbance ladders of every method at its Table I configuration, their
+// files, their reuse, and the worst-case column a track in the same world
+// shows only while that result is current.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "analysis/worst_case.h"
+#include "bis/falsification.pb.h"
+#include "bis/result.pb.h"
+#include "io/proto_io.h"
+#include "results/result_format.h"
+#include "support/command.hpp"
+
+namespace bis::host {
+namespace {
+
+using bis::testing::run_bis;
+using bis::testing::scratch_dir;
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// ball3d/ssa at the robustness track's configuration, in the Table I world
+// (the original's scenarios and options), one replication: a track the
+// worst-case column can join.
+std::string table1_world_track(const std::string& dir) {
+  const std::string path = dir + "/tiny.experiment";
+  std::ofstream out(path);
+  out << "name: \"tiny\"\nreplications: 1\nscenarios: \"" << BIS_SOURCE_DIR
+      << "/scenarios/original\"\nrobots { plugin: \"ball3d\" }\n"
+      << "controllers { plugin: \"ssa\" grid { name: \"d_min\" values: [2.5] "
+         "} grid { name: \"k\" values: [2] } grid { name: \"eta\" values: "
+         "[4] } grid { name: \"bis_margin\" values: [1] } }\n"
+      << "options { estimation: GROUND_TRUTH safety_score: BIS human_mode: "
+         "PASSIVE noise_streams: COMMON frame_timing: BIS_LOOKAHEAD }\n";
+  return path;
+}
+
+TEST(RobustnessTrack, RunsIsReusedAndFeedsTheWorstCaseColumnWhileCurrent) {
+  const std::string dir = scratch_dir("robustness_track");
+  const std::string tiny = table1_world_track(dir);
+  const std::string headline = "leaderboard --experiment=" + tiny +
+                               " --results=" + dir + " --report=none";
+  // Before the robustness track: no worst-case column.
+  auto r = run_bis(headline);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("worst case"), std::string::npos) << r.output;
+
+  r = run_bis("leaderboard --tracks=robustness --results=" + dir +
+              " --report=none");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const fs::path folder = fs::path(dir) / "robustness";
+  bis::v1::FalsificationResult f;
+  read_proto(folder / "falsification.binpb", &f);
+  // 20 configurations x 10 scenarios x 3 seeds, every counterexample there.
+  ASSERT_EQ(f.searches_size(), 600);
+  int ssa_found = 0, ssa_searches = 0;
+  for (const auto& s : f.searches()) {
+    EXPECT_EQ(s.evaluations(), 160u);
+    for (const auto& c : s.counterexamples())
+      EXPECT_TRUE(fs::is_regular_file(folder / c)) << c;
+    if (s.configuration().robot() == "ball3d" &&
+        s.configuration().controller_label() == "ssa") {
+      ++ssa_searches;
+      ssa_found += s.found();
+    }
+  }
+  EXPECT_EQ(ssa_searches, 30);
+  // Every ladder: each method at 0 and three values of its disturbance,
+  // and nothing else disturbed.
+  for (const char* name : {"measurement_noise_scale", "actuator_lag",
+                           "human_speed_factor", "model_mismatch_g_scale"}) {
+    bis::v1::ResultFile ladder;
+    read_result(folder / ("ladder_" + std::string(name) + ".binpb"), &ladder);
+    EXPECT_EQ(ladder.configurations_size(), 80) << name;
+    EXPECT_EQ(ladder.episodes_size(), 80 * 30) << name;
+    int disturbed = 0;
+    for (const auto& c : ladder.configurations())
+      if (c.has_disturbances()) {
+        ++disturbed;
+        EXPECT_NE(c.id().find(std::string("/disturb{") + name + "="),
+                  std::string::npos)
+            << c.id();
+      }
+    EXPECT_EQ(disturbed, 60) << name;
+  }
+  const fs::path md = fs::path(dir) / "leaderboard_robustness.md";
+  const std::string text = slurp(md);
+  for (const char* part :
+       {"### Worst case", "### Counterexamples",
+        "### Degradation under disturbances", "#### `human_speed_factor`",
+        "#### `control_delay_frames`", "| ball3d | ssa | 30 | "})
+    EXPECT_NE(text.find(part), std::string::npos) << part;
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "leaderboard_robustness.json"));
+
+  // A rerun reuses it and writes the same leaderboard.
+  r = run_bis("leaderboard --tracks=robustness --results=" + dir +
+              " --report=none");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("reusing"), std::string::npos);
+  EXPECT_EQ(slurp(md), text);
+
+  // Now the track in the same world shows ssa's P(found) with its interval.
+  r = run_bis(headline);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Proportion p = wilson_interval(ssa_found, ssa_searches);
+  char cell[64];
+  std::snprintf(cell, sizeof cell, "%.2f [%.2f, %.2f]", p.value, p.low, p.high);
+  EXPECT_NE(r.output.find("worst case"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(cell), std::string::npos) << cell << r.output;
+  EXPECT_NE(slurp(fs::path(dir) / "leaderboard_tiny.md").find(cell),
+            std::string::npos);
+
+  // A falsification of other inputs (here: another fingerprint) is stale:
+  // no column.
+  f.mutable_provenance()->set_input_fingerprint("sha256:0");
+  write_proto(folder / "falsification.binpb", f, true);
+  r = run_bis(headline);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("worst case"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace bis::host
