@@ -23,6 +23,7 @@ add_library(bis_fuzz_host STATIC
   ${src}/scenario/scenario_set.cc
   ${src}/sim/agent.cc
   ${src}/sim/control_call.cc
+  ${src}/sim/disturbances.cc
   ${src}/sim/episode.cc
   ${src}/sim/episode_request.cc
   ${src}/sim/kalman_filter.cc
