@@ -71,6 +71,7 @@ add_library(bis_host STATIC
   report/report_data.cc
   report/method_colors.cc
   report/report_page.cc
+  report/robustness_page.cc
   report/config_labels.cc
   report/phase_figures.cc
   report/score_tables.cc

@@ -350,6 +350,21 @@ int run_leaderboard(const std::vector<std::string>& args) {
       check_replaceable(json, Output::kJson, FLAGS_force);
     for (const auto& r : report_files)
       check_replaceable(r, Output::kReport, FLAGS_force);
+    // The robustness track's page: the first report when it is the only
+    // track, else beside the first as <stem>_robustness.html.
+    std::optional<fs::path> robust_report;
+    if (robustness && FLAGS_report != "none") {
+      const fs::path first =
+          FLAGS_report.empty()
+              ? markdown.parent_path() / ("report" + suffix + ".html")
+              : fs::path(FLAGS_report);
+      robust_report =
+          experiments.empty()
+              ? first
+              : first.parent_path() / (first.stem().string() + "_robustness" +
+                                       first.extension().string());
+      check_replaceable(*robust_report, Output::kReport, FLAGS_force);
+    }
     // First, so that the worst-case column below reads its fresh result.
     std::optional<RobustnessTrack> robust;
     if (robustness)
@@ -385,8 +400,12 @@ int run_leaderboard(const std::vector<std::string>& args) {
                           true);
     if (!experiments.empty())
       host::write_text_file(json, host::leaderboard_json(analyses), true);
-    const std::vector<std::string> reports =
+    std::vector<std::string> reports =
         write_reports(tracks, report_files, stats);
+    if (robust_report) {
+      host::write_text_file(*robust_report, robustness_report(*robust), true);
+      reports.push_back(robust_report->string());
+    }
     std::printf(
         "Hybrid score: the largest mean efficiency over a method's grid among "
         "configurations with < 0.05 collisions per episode; 95%% bootstrap "

@@ -13,8 +13,12 @@
 #include "io/safe_file.h"
 #include "leaderboard_files.h"
 #include "loader/plugin_registry.h"
+#include "report/replay_page.h"
+#include "report/report_data.h"
 #include "results/fingerprint.h"
 #include "results/provenance.h"
+#include "scenario/scenario_set.h"
+#include "sim/episode_request.h"
 #include "summary.h"
 
 namespace bis::tools {
@@ -79,6 +83,84 @@ std::vector<host::DegradationRow> run_ladders(const std::string& experiment,
       rows.push_back(std::move(row));
   }
   return rows;
+}
+
+// Per model and method, the search whose collision came closest to the
+// recording (the least margin), in first-appearance order.
+std::vector<const bis::v1::Search*> closest_counterexamples(
+    const bis::v1::FalsificationResult& f) {
+  std::map<std::pair<std::string, std::string>, size_t> index;
+  std::vector<const bis::v1::Search*> out;
+  for (const auto& s : f.searches()) {
+    if (!s.found() || s.counterexamples_size() == 0) continue;
+    const auto key = std::make_pair(s.configuration().robot(),
+                                    s.configuration().controller_label());
+    const auto [it, fresh] = index.emplace(key, out.size());
+    if (fresh)
+      out.push_back(&s);
+    else if (s.robustness_margin() < out[it->second]->robustness_margin())
+      out[it->second] = &s;
+  }
+  return out;
+}
+
+// The replay page of a search's counterexample: its configuration run on
+// it again with the trace on. The episode must collide, as the search
+// recorded: otherwise the counterexample would not be one.
+std::string counterexample_replay(const bis::v1::Search& s,
+                                  const bis::v1::Options& options,
+                                  const fs::path& scenario_file,
+                                  const host::PluginRegistry& registry) {
+  bis::v1::ResultFile one;
+  *one.mutable_options() = options;
+  *one.add_configurations() = s.configuration();
+  one.set_experiment("run");
+  host::RunPlan probe;
+  host::set_options(&probe, options);
+  const auto loaded = host::load_scenarios(
+      scenario_file, {.default_interactive = probe.options.interactive,
+                      .lookahead = probe.options.bis_lookahead});
+  const bis::v1::Episode e = host::resimulate(one, 0, loaded.at(0), registry);
+  if (e.metrics().collision_frames() != s.best_metrics().collision_frames())
+    throw std::logic_error(scenario_file.string() +
+                           ": the counterexample's episode has " +
+                           std::to_string(e.metrics().collision_frames()) +
+                           " collision frames, its search recorded " +
+                           std::to_string(s.best_metrics().collision_frames()));
+  const host::ConfigSpec spec = host::config_spec(s.configuration(), registry);
+  host::ReplayData data = host::replay_data(
+      spec, e, loaded[0].scenario.frame_period(),
+      s.configuration().robot() + "/" + s.configuration().controller_label() +
+          " on " + loaded[0].scenario.name(),
+      host::scaled_for(loaded[0].scenario, host::EpisodeOptions{}));
+  data.configuration = s.configuration().id();
+  return host::replay_html(data);
+}
+
+// The links of the closest counterexamples, writing their replays into
+// `folder`/replays (rewritten each time: they follow from the result).
+std::vector<host::CounterexampleLink> counterexample_links(
+    const bis::v1::FalsificationResult& f, const fs::path& folder,
+    const host::PluginRegistry& registry) {
+  std::vector<host::CounterexampleLink> links;
+  const auto best = closest_counterexamples(f);
+  if (!best.empty()) fs::create_directories(folder / "replays");
+  for (const bis::v1::Search* s : best) {
+    host::CounterexampleLink link;
+    link.robot = s->configuration().robot();
+    link.method = s->configuration().controller_label();
+    link.margin = s->robustness_margin();
+    link.scenario_href = s->counterexamples(0);
+    link.reproduce = s->reproduce();
+    const fs::path scenario = folder / s->counterexamples(0);
+    link.replay_href = "replays/" + scenario.stem().string() + ".html";
+    host::write_text_file(
+        folder / link.replay_href,
+        counterexample_replay(*s, f.options().options(), scenario, registry),
+        true);
+    links.push_back(std::move(link));
+  }
+  return links;
 }
 
 }  // namespace
@@ -151,6 +233,8 @@ RobustnessTrack run_robustness_track(const std::string& experiment,
       track.rows = host::worst_case_rows(track.falsification);
       track.reused = true;
       std::fprintf(stderr, "reusing %s (same inputs)\n", result_path.c_str());
+      track.counterexamples =
+          counterexample_links(track.falsification, track.folder, registry);
       track.degradation = run_ladders(experiment, track.folder, plugins, jobs,
                                       force, resamples);
       return track;
@@ -177,6 +261,8 @@ RobustnessTrack run_robustness_track(const std::string& experiment,
   host::store_manifest(inputs, track.falsification.mutable_provenance());
   host::write_proto(result_path, track.falsification, true);
   track.rows = host::worst_case_rows(track.falsification);
+  track.counterexamples =
+      counterexample_links(track.falsification, track.folder, registry);
   track.degradation =
       run_ladders(experiment, track.folder, plugins, jobs, force, resamples);
   return track;
@@ -209,44 +295,36 @@ std::vector<host::WorstCaseRow> cached_worst_case(
   return host::worst_case_rows(f);
 }
 
-// Per model and method, the counterexample of the search with the least
-// margin (the human closest to its recording that still collides), with
-// the commands that reproduce and replay it.
+namespace {
+
 std::string counterexample_list(const RobustnessTrack& t) {
-  std::map<std::pair<std::string, std::string>, const bis::v1::Search*> best;
-  std::vector<std::pair<std::string, std::string>> order;
-  for (const auto& s : t.falsification.searches()) {
-    if (!s.found() || s.counterexamples_size() == 0) continue;
-    const auto key = std::make_pair(s.configuration().robot(),
-                                    s.configuration().controller_label());
-    auto [it, fresh] = best.emplace(key, &s);
-    if (fresh)
-      order.push_back(key);
-    else if (s.robustness_margin() < it->second->robustness_margin())
-      it->second = &s;
-  }
-  if (order.empty()) return "";
+  if (t.counterexamples.empty()) return "";
   const std::string dir = t.folder.string();
   std::string out =
       "\n### Counterexamples\n\nPer model and method, the collision found "
       "closest to a recorded human (its margin); each is an ordinary "
-      "scenario file. Reproduce it in `" +
+      "scenario file, with its replay beside it. Reproduce it in `" +
       dir +
       "` with the command given (it writes run.binpb), then `bis replay "
-      "run.binpb --episode=0 --out=replay.html` draws it.\n\n"
-      "| model | method | margin (m) | counterexample | reproduce (in " +
-      dir + ") |\n|---|---|---:|---|---|\n";
-  for (const auto& key : order) {
-    const bis::v1::Search& s = *best[key];
+      "run.binpb --episode=0 --out=replay.html` draws it again.\n\n"
+      "| model | method | margin (m) | counterexample | replay | reproduce "
+      "(in " +
+      dir + ") |\n|---|---|---:|---|---|---|\n";
+  const std::string base = t.folder.filename().string() + "/";
+  for (const auto& c : t.counterexamples) {
     char margin[32];
-    std::snprintf(margin, sizeof margin, "%.2f", s.robustness_margin());
-    out += "| " + key.first + " | " + key.second + " | " + margin + " | [" +
-           fs::path(s.counterexamples(0)).filename().string() + "](" +
-           (t.folder.filename() / s.counterexamples(0)).string() + ") | `" +
-           s.reproduce() + "` |\n";
+    std::snprintf(margin, sizeof margin, "%.2f", c.margin);
+    out += "| " + c.robot + " | " + c.method + " | " + margin + " | [" +
+           fs::path(c.scenario_href).filename().string() + "](" + base +
+           c.scenario_href + ") | " +
+           (c.replay_href.empty() ? std::string("-")
+                                  : "[replay](" + base + c.replay_href + ")") +
+           " | `" + c.reproduce + "` |\n";
   }
   return out;
 }
+
+}  // namespace
 
 std::string robustness_markdown(const RobustnessTrack& t) {
   const auto& f = t.falsification;
@@ -270,6 +348,27 @@ std::string robustness_markdown(const RobustnessTrack& t) {
         "undisturbed episodes (common random numbers: the same noise).\n" +
         host::degradation_markdown(t.degradation);
   return out;
+}
+
+std::string robustness_report(const RobustnessTrack& t) {
+  host::RobustnessPage page;
+  page.title = t.folder.filename().string();
+  page.folder = t.folder.string();
+  const auto& o = t.falsification.options();
+  page.budget = std::to_string(t.falsification.searches_size()) +
+                " searches (" + std::to_string(kRobustnessScenarios) +
+                " scenarios x " + std::to_string(kRobustnessSeeds) +
+                " seeds per configuration) of " + std::to_string(o.budget()) +
+                " episodes each (" + o.optimizer() + ").";
+  page.worst = t.rows;
+  page.degradation = t.degradation;
+  // The page lives beside the track's folder: links go into it.
+  for (auto link : t.counterexamples) {
+    link.scenario_href = page.title + "/" + link.scenario_href;
+    link.replay_href = page.title + "/" + link.replay_href;
+    page.counterexamples.push_back(std::move(link));
+  }
+  return host::robustness_html(page);
 }
 
 std::string robustness_text(const RobustnessTrack& t) {

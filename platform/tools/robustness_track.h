@@ -14,6 +14,7 @@
 #include "analysis/worst_case.h"
 #include "bis/falsification.pb.h"
 #include "bis/result.pb.h"
+#include "report/robustness_page.h"
 
 namespace bis::tools {
 
@@ -40,6 +41,9 @@ struct RobustnessTrack {
   bis::v1::FalsificationResult falsification;
   std::vector<host::WorstCaseRow> rows;
   std::vector<host::DegradationRow> degradation;  // ladder by ladder
+  /// Per model and method, the counterexample closest to its recording;
+  /// links relative to `folder` (each replay written there, in replays/).
+  std::vector<host::CounterexampleLink> counterexamples;
   bool reused = false;  // the falsification was cached
 };
 
@@ -70,9 +74,11 @@ std::vector<host::WorstCaseRow> cached_worst_case(
     const std::filesystem::path& results, const std::string& fingerprint,
     const bis::v1::ResultFile& track);
 
-/// The track as Markdown (heading, what was run, the worst-case table) and
-/// as terminal text.
+/// The track as Markdown (heading, what was run, the worst-case table,
+/// the counterexamples, the degradation tables), as the HTML report (to be
+/// written beside `folder`) and as terminal text.
 std::string robustness_markdown(const RobustnessTrack& track);
+std::string robustness_report(const RobustnessTrack& track);
 std::string robustness_text(const RobustnessTrack& track);
 
 }  // namespace bis::tools

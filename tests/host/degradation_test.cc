@@ -7,8 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "analysis/resampling.h"
+#include "analysis/worst_case.h"
+#include "report/robustness_page.h"
+#include "report/svg.h"
 
 namespace bis::host {
 namespace {
@@ -77,6 +81,7 @@ TEST(Degradation, MeansIncreasesAndIntervalsFromTheSameResamples) {
   EXPECT_NE(md.find("#### `measurement_delay_frames`"), std::string::npos);
   EXPECT_NE(md.find("| ball3d | ssa | 1.00 ["), std::string::npos);
   EXPECT_NE(md.find("| 3.00 ["), std::string::npos);
+  EXPECT_NE(md.find("| 0 (off) | 2 | 5 |"), std::string::npos);
 }
 
 TEST(Degradation, AFailedEpisodeDropsItsScenarioForEveryValue) {
@@ -110,6 +115,57 @@ TEST(Degradation, AMethodWithoutItsUndisturbedConfigurationIsRefused) {
                std::invalid_argument);
   EXPECT_THROW(degradation_rows(r, "no_such_disturbance", 10, 1),
                std::invalid_argument);
+}
+
+TEST(Degradation, AFactorsOffIsOneOnItsAxis) {
+  EXPECT_EQ(shown_value("human_speed_factor", 0), 1.0);
+  EXPECT_EQ(shown_value("model_mismatch_g_scale", 0), 1.0);
+  EXPECT_EQ(shown_value("model_mismatch_g_scale", 3), 3.0);
+  EXPECT_EQ(shown_value("measurement_delay_frames", 0), 0.0);
+}
+
+// The page draws what the rows say: one error bar per value with the
+// row's interval, the worst case's Wilson interval, the counterexample's
+// links escaped.
+TEST(RobustnessPage, DrawsEveryIntervalOfTheRows) {
+  const auto rows = degradation_rows(
+      ladder_result({{0, 1, 0, 3}, {1, 1, 2, 3}, {4, 2, 2, 8}}),
+      "measurement_delay_frames", 300, 3);
+  RobustnessPage page;
+  page.title = "robustness";
+  page.degradation = rows;
+  WorstCaseRow w;
+  w.robot = "ball3d";
+  w.method = "ssa";
+  w.searches = 10;
+  w.found = 3;
+  w.p_found = wilson_interval(3, 10);
+  page.worst = {w};
+  page.counterexamples = {{"ball3d", "ssa", 0.5, "robustness/c<0>.binpb",
+                           "robustness/replays/c0.html", "bis run"}};
+  const std::string html = robustness_html(page);
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>\n<html lang=\"en\"><head><meta "
+                       "charset=\"utf-8\"><title>bis report: robustness",
+                       0),
+            0u);
+  EXPECT_NE(html.find("id=\"degradation-ball3d-measurement_delay_frames\""),
+            std::string::npos);
+  auto bar = [](double lo, double hi) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf,
+                  "class=\"errorbar\" data-lo=\"%s\" data-hi=\"%s\"",
+                  svg::num(lo, 6).c_str(), svg::num(hi, 6).c_str());
+    return std::string(buf);
+  };
+  for (const auto& l : rows[0].levels)
+    EXPECT_NE(html.find(bar(l.collisions_ci.lo, l.collisions_ci.hi)),
+              std::string::npos)
+        << l.value;
+  EXPECT_NE(html.find(bar(w.p_found.low, w.p_found.high)), std::string::npos);
+  EXPECT_NE(html.find("href=\"robustness/c&lt;0&gt;.binpb\""),
+            std::string::npos);
+  EXPECT_NE(html.find("href=\"robustness/replays/c0.html\""),
+            std::string::npos);
 }
 
 }  // namespace

@@ -56,8 +56,7 @@ TEST(RobustnessTrack, RunsIsReusedAndFeedsTheWorstCaseColumnWhileCurrent) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find("worst case"), std::string::npos) << r.output;
 
-  r = run_bis("leaderboard --tracks=robustness --results=" + dir +
-              " --report=none");
+  r = run_bis("leaderboard --tracks=robustness --results=" + dir);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const fs::path folder = fs::path(dir) / "robustness";
   bis::v1::FalsificationResult f;
@@ -102,6 +101,20 @@ TEST(RobustnessTrack, RunsIsReusedAndFeedsTheWorstCaseColumnWhileCurrent) {
         "#### `control_delay_frames`", "| ball3d | ssa | 30 | "})
     EXPECT_NE(text.find(part), std::string::npos) << part;
   EXPECT_FALSE(fs::exists(fs::path(dir) / "leaderboard_robustness.json"));
+  // Every counterexample the leaderboard links has its replay, and the
+  // report links the same ones.
+  const std::string report = slurp(fs::path(dir) / "report_robustness.html");
+  EXPECT_EQ(report.rfind("<!DOCTYPE html>", 0), 0u);
+  int replays = 0;
+  for (size_t at = text.find("](robustness/replays/"); at != std::string::npos;
+       at = text.find("](robustness/replays/", at + 1)) {
+    const size_t end = text.find(')', at);
+    const std::string link = text.substr(at + 2, end - at - 2);
+    EXPECT_TRUE(fs::is_regular_file(fs::path(dir) / link)) << link;
+    EXPECT_NE(report.find("href=\"" + link + "\""), std::string::npos) << link;
+    ++replays;
+  }
+  EXPECT_GE(replays, 5);
 
   // A rerun reuses it and writes the same leaderboard.
   r = run_bis("leaderboard --tracks=robustness --results=" + dir +

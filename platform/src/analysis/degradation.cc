@@ -25,7 +25,17 @@ struct Cells {
   std::vector<int> ok, bad;
 };
 
+bool ends_with(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 }  // namespace
+
+double shown_value(const std::string& name, double value) {
+  const bool factor = ends_with(name, "_scale") || ends_with(name, "_factor");
+  return factor && value == 0 ? 1.0 : value;
+}
 
 std::vector<DegradationRow> degradation_rows(const bis::v1::ResultFile& result,
                                              const std::string& name,
@@ -155,9 +165,9 @@ std::string degradation_markdown(const std::vector<DegradationRow>& rows) {
     out += "\n#### `" + name + "`\n\n| model | method |";
     std::string rule = "|---|---|";
     for (const auto& l : rows[i].levels) {
-      out += " " +
-             fixed(l.value, l.value == static_cast<int>(l.value) ? 0 : 2) +
-             " |";
+      const double v = shown_value(name, l.value);
+      out += " " + fixed(v, v == static_cast<int>(v) ? 0 : 2) +
+             (l.value == 0 ? " (off)" : "") + " |";
       rule += "---|";
     }
     out += " increase at the largest | goals per episode |\n" + rule +

@@ -47,6 +47,11 @@ std::vector<DegradationRow> degradation_rows(const bis::v1::ResultFile& result,
                                              const std::string& name,
                                              int resamples, uint64_t seed);
 
+/// Where a value of the disturbance `name` sits on its axis: a factor's
+/// (a name ending in _scale or _factor) 0 means 1, off, and is shown as 1;
+/// every other value as it is.
+double shown_value(const std::string& name, double value);
+
 /// One Markdown table per disturbance of `rows` (in their order): a row per
 /// model and method, a column per value with the collisions per episode
 /// and its 95% interval, and the paired increase at the largest value.
