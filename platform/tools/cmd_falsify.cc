@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "analysis/method_analysis.h"
 #include "analysis/worst_case.h"
 #include "bis/falsification.pb.h"
 #include "command.h"
@@ -19,8 +20,10 @@
 #include "io/proto_io.h"
 #include "io/safe_file.h"
 #include "loader/plugin_registry.h"
+#include "report/report_data.h"
 #include "results/fingerprint.h"
 #include "results/provenance.h"
+#include "results/result_format.h"
 #include "run/shard.h"
 #include "scenario/scenario_set.h"
 #include "single_configuration.h"
@@ -31,6 +34,7 @@ DECLARE_string(out);
 DECLARE_bool(force);
 DECLARE_int32(jobs);
 DECLARE_string(experiment);
+DECLARE_string(scenario);
 DEFINE_string(optimizer, "cmaes",
               "Search: cmaes (pagmo's CMA-ES) or random (uniform sampling of "
               "the same space, the baseline)");
@@ -60,6 +64,11 @@ DEFINE_uint32(seeds, 1,
 DEFINE_uint32(scenario_limit, 0,
               "Search only the first N scenarios of the set (0: all)");
 DECLARE_string(shard);
+DEFINE_string(track, "",
+              "A track's result file (e.g. results/table1.binpb): search the "
+              "configuration behind each method's hybrid score, on the "
+              "scenarios it ran (found by content, in --scenario or the "
+              "bundled sets) with its options");
 DEFINE_string(join, "",
               "Comma-separated folders of the shards of one run (--shard): "
               "join them into --out");
@@ -113,6 +122,46 @@ std::vector<std::string> split_list(const std::string& text) {
   return parts;
 }
 
+// The plan of a track's hybrid-score configurations: per model and method
+// the configuration behind its hybrid score, on the scenario files the
+// track ran (by content hash, as bis replay finds them), with its options.
+// A method whose score is null has no such configuration and is named.
+host::RunPlan hybrid_score_plan(const std::string& file,
+                                const host::PluginRegistry& registry) {
+  bis::v1::ResultFile result;
+  host::read_result(file, &result);
+  if (result.has_shard())
+    throw host::FileError(file +
+                          ": a shard of a sweep (merge its shards first)");
+  host::RunPlan plan;
+  bis::v1::Options options = result.options();
+  options.clear_trace();
+  host::set_options(&plan, options);
+  plan.experiment = result.experiment();
+  for (const auto& robot : host::analyze_results(result))
+    for (const auto& m : robot.methods) {
+      if (m.hybrid.configuration < 0) {
+        std::fprintf(stderr,
+                     "%s/%s: no hybrid score (null), so no configuration "
+                     "to search\n",
+                     m.robot.c_str(), m.controller_label.c_str());
+        continue;
+      }
+      plan.configs.push_back(host::config_spec(
+          result.configurations(m.hybrid.configuration), registry));
+    }
+  if (plan.configs.empty())
+    throw host::AnalysisError(file +
+                              ": no method has a hybrid score (all null): "
+                              "nothing to search");
+  for (const auto& name : result.scenarios())
+    plan.scenarios.push_back(host::locate_scenario(result, name, FLAGS_scenario,
+                                                   bundled_scenarios_dir()));
+  if (host::needs_human_agents(plan))
+    plan.human = host::human_agent(registry, options, "--track");
+  return plan;
+}
+
 // bis falsify --join: the shards' results and counterexamples into --out.
 int join(const std::vector<std::string>& dirs) {
   std::vector<host::NamedFalsification> shards;
@@ -153,12 +202,15 @@ int run_falsify(const std::vector<std::string>& raw_args) {
     if (!FLAGS_join.empty()) return join(split_list(FLAGS_join));
     if (FLAGS_out.empty())
       throw std::invalid_argument("--out: expected the result's folder");
-    if (!FLAGS_experiment.empty() &&
+    if (!FLAGS_experiment.empty() && !FLAGS_track.empty())
+      throw std::invalid_argument(
+          "--experiment and --track: expected one of them");
+    if ((!FLAGS_experiment.empty() || !FLAGS_track.empty()) &&
         (!flags.params.empty() || !flags.robot_params.empty() ||
          !flags.human_params.empty() || !flags.disturbances.empty()))
       throw std::invalid_argument(
           "--param, --robot_param, --human_param and --disturbance: not with "
-          "--experiment (its grids and options give them)");
+          "--experiment or --track (its grids or configurations give them)");
     host::FalsifySettings settings;
     settings.optimizer = FLAGS_optimizer;
     settings.budget = FLAGS_budget;
@@ -176,7 +228,8 @@ int run_falsify(const std::vector<std::string>& raw_args) {
     const int jobs = jobs_or_cores(FLAGS_jobs);
     auto registry = host::load_plugins(FLAGS_plugins);
     host::RunPlan plan =
-        FLAGS_experiment.empty()
+        !FLAGS_track.empty() ? hybrid_score_plan(FLAGS_track, registry)
+        : FLAGS_experiment.empty()
             ? single_configuration_plan(registry, flags, false)
             : host::load_experiment(FLAGS_experiment, registry);
     if (plan.options.trace)
@@ -212,8 +265,10 @@ int run_falsify(const std::vector<std::string>& raw_args) {
     host::fill_provenance(result.mutable_provenance(),
                           host::plugins_used(registry, skeleton, plan.human),
                           jobs, command_line(), wall);
-    const host::InputManifest inputs =
-        host::input_manifest(FLAGS_experiment, plan);
+    // A track's result chose the configurations: its bytes are an input
+    // as an experiment's would be.
+    const host::InputManifest inputs = host::input_manifest(
+        FLAGS_track.empty() ? FLAGS_experiment : FLAGS_track, plan);
     result.mutable_provenance()->set_input_fingerprint(
         host::fingerprint_of(inputs));
     host::store_manifest(inputs, result.mutable_provenance());

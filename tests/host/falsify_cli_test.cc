@@ -7,6 +7,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 
 #include "bis/falsification.pb.h"
 #include "bis/result.pb.h"
@@ -229,6 +231,73 @@ TEST(FalsifyCli, ItsReproduceCommandReproducesUnderTheOriginalsSemantics) {
   read_result(dir + "/causal.binpb", &other);
   EXPECT_NE(other.episodes(0).metrics().SerializeAsString(),
             s.best_metrics().SerializeAsString());
+}
+
+// --track searches the configuration behind each method's hybrid score,
+// recomputed here from the track's episodes: the largest mean efficiency
+// among the configurations with fewer than 0.05 collisions per episode and
+// every episode OK.
+TEST(FalsifyCli, ATracksHybridScoreConfigurationsAreTheOnesSearched) {
+  const std::string dir = scratch_dir("falsify_track");
+  {
+    std::ofstream e(dir + "/t.experiment");
+    e << "name: \"t\"\nscenarios: \"" << BIS_SOURCE_DIR
+      << "/scenarios/smoke\"\nrobots { plugin: \"ball3d\" }\n"
+      << "controllers { plugin: \"ssa\" grid { name: \"eta\" values: [1, 4, "
+         "8] } grid { name: \"d_min\" values: [1, 3] } }\n"
+      << "controllers { plugin: \"pfm\" grid { name: \"d_min\" values: [1, "
+         "3] } }\n";
+  }
+  ASSERT_EQ(run_bis("sweep --experiment=" + dir + "/t.experiment --out=" + dir +
+                    "/t.binpb")
+                .exit_code,
+            0);
+  bis::v1::ResultFile track;
+  read_result(dir + "/t.binpb", &track);
+  std::map<std::string, std::pair<double, std::string>> best;  // by method
+  const int S = track.scenarios_size();
+  for (int c = 0; c < track.configurations_size(); ++c) {
+    double eff = 0, coll = 0;
+    int ok = 0;
+    for (const auto& e : track.episodes())
+      if (static_cast<int>(e.configuration()) == c &&
+          e.status() == bis::v1::Episode::OK) {
+        eff += e.metrics().efficiency();
+        coll += e.metrics().collisions();
+        ++ok;
+      }
+    const auto& cfg = track.configurations(c);
+    if (ok != S || coll / S >= 0.05) continue;
+    auto& b = best[cfg.controller_label()];
+    if (b.second.empty() || eff / S > b.first) b = {eff / S, cfg.id()};
+  }
+  ASSERT_FALSE(best.empty());
+  const auto r = run_bis("falsify --track=" + dir + "/t.binpb --budget=32 " +
+                         "--scenario_limit=1 --out=" + dir + "/f");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto f = read_falsification(dir + "/f");
+  std::set<std::string> searched, expected;
+  for (const auto& s : f.searches()) searched.insert(s.configuration().id());
+  for (const auto& [method, b] : best) expected.insert(b.second);
+  EXPECT_EQ(searched, expected) << r.output;
+  for (const char* method : {"ssa", "pfm"})
+    if (best.count(method) == 0)
+      EXPECT_NE(r.output.find(std::string("ball3d/") + method +
+                              ": no hybrid score (null)"),
+                std::string::npos)
+          << r.output;
+  // The track's bytes are an input of the result.
+  bool recorded = false;
+  for (const auto& i : f.provenance().inputs())
+    recorded = recorded || i.what() == "experiment";
+  EXPECT_TRUE(recorded);
+  // One of --experiment and --track.
+  const auto both =
+      run_bis("falsify --track=" + dir + "/t.binpb --experiment=" + dir +
+              "/t.experiment --out=" + dir + "/g");
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_EQ(both.output,
+            "bis falsify: --experiment and --track: expected one of them\n");
 }
 
 TEST(FalsifyCli, BadRequestsAreOneLineAndLoseNothing) {
