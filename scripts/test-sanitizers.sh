@@ -25,6 +25,9 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # instrumented; writing those pages stays covered here by the report and
 # replay tests that run in-process. Replay3d and Glance are not built here
 # (tests/host/CMakeLists.txt); ReportBrowser shares its program with those
-# report tests.
+# report tests. The whole robustness track (RobustnessTrack: 117,000
+# episodes, 75 s in the normal pass) runs there only too: its parts (the
+# search, the sweeps, the degradation, the page) run here in their own
+# smaller tests.
 ctest --test-dir "$root/build-asan" -j "$(nproc)" --output-on-failure \
-  -E '^(ReportBrowser|Replay3d)\.' "$@"
+  -E '^(ReportBrowser|Replay3d|RobustnessTrack)\.' "$@"
