@@ -111,6 +111,7 @@ endif()
 # bis falsify's search: apart from bis_host so that only the command and its
 # tests link pagmo (and its TBB).
 add_library(bis_falsify STATIC
+  falsify/attacker_space.cc
   falsify/cmaes_batches.cc
   falsify/falsification_join.cc
   falsify/falsification_run.cc

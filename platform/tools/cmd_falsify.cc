@@ -64,6 +64,10 @@ DEFINE_uint32(seeds, 1,
 DEFINE_uint32(scenario_limit, 0,
               "Search only the first N scenarios of the set (0: all)");
 DECLARE_string(shard);
+DEFINE_string(space, "path",
+              "Search space: path (the human's path as an offset from its "
+              "recording) or attacker (the closed-loop attacker's gain, lead "
+              "time and aggressiveness; needs causal frame timing)");
 DEFINE_string(track, "",
               "A track's result file (e.g. results/table1.binpb): search the "
               "configuration behind each method's hybrid score, on the "
@@ -221,6 +225,7 @@ int run_falsify(const std::vector<std::string>& raw_args) {
     settings.max_deviation = FLAGS_max_deviation;
     settings.objective = FLAGS_objective;
     settings.workspace_margin = FLAGS_workspace_margin;
+    settings.space = FLAGS_space;
     host::check_settings(settings);
     if (FLAGS_seeds < 1 || FLAGS_seeds > 1000)
       throw std::invalid_argument("--seeds: expected 1 to 1000, got " +
@@ -240,6 +245,21 @@ int run_falsify(const std::vector<std::string>& raw_args) {
         plan.scenarios.size() > FLAGS_scenario_limit)
       plan.scenarios.resize(FLAGS_scenario_limit);
     for (const auto& s : plan.scenarios) (void)host::first_human(s.scenario);
+    if (settings.space == "attacker") {
+      // The candidates' human acts: the world must let it, and its policy is
+      // the searched one.
+      if (plan.options.bis_lookahead)
+        throw std::invalid_argument(
+            "--space=attacker: the world's frame_timing is BIS_LOOKAHEAD, "
+            "which needs replayed humans (an attacker acts; use causal)");
+      if (plan.options_message.has_human_policy())
+        throw std::invalid_argument(
+            "--space=attacker: the world's options name a human policy "
+            "already (the search sets the attacker's)");
+      bis::v1::Options with_attacker = plan.options_message;
+      with_attacker.mutable_human_policy()->set_plugin("attacker");
+      plan.human = host::human_agent(registry, with_attacker, "--space");
+    }
 
     host::ShardSpec shard;
     if (!FLAGS_shard.empty()) shard = host::parse_shard(FLAGS_shard, "--shard");

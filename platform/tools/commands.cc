@@ -42,7 +42,8 @@ const std::vector<Command>& commands() {
        "bis falsify (--robot=NAME --controller=NAME [--param name=value ...] "
        "[--disturbance name=value ...] "
        "[--scenario=FILE|DIR] | --experiment=FILE | --track=RESULT) "
-       "--out=DIR [--optimizer=cmaes|random] [--budget=N] [--seed=K] "
+       "--out=DIR [--space=path|attacker] [--optimizer=cmaes|random] "
+       "[--budget=N] [--seed=K] "
        "[--max_deviation=M] [--objective=distance|deviation] [--jobs=N] "
        "[--shard=i/N]; bis falsify --join=DIR,DIR,... --out=DIR",
        "tools/cmd_falsify.cc",

@@ -139,7 +139,7 @@ bis_add_host_test(host_bis_semantics_test SOURCES bis_semantics_test.cc)
 # and the command (counterexamples that reproduce, determinism, better than
 # random sampling).
 bis_add_host_test(host_falsify_test SOURCES falsify_search_test.cc
-                  falsify_cli_test.cc
+                  falsify_cli_test.cc falsify_attacker_test.cc
                   LABELS falsify)
 target_link_libraries(host_falsify_test PRIVATE bis_falsify Pagmo::pagmo)
 

@@ -5,6 +5,19 @@
 #include "sim/disturbances.h"
 
 namespace bis::host {
+namespace {
+
+// The attacker's policy and parameters of an attacker-space counterexample
+// as flags (empty for a path search).
+std::string attacker_flags(const bis::v1::Search& s) {
+  if (s.human_params_size() == 0) return "";
+  std::string flags = " --human_policy=attacker";
+  for (const auto& p : s.human_params())
+    flags += " --human_param " + p.name() + "=" + format_value(p.value());
+  return flags;
+}
+
+}  // namespace
 
 bis::v1::FalsificationResult run_falsification(
     const RunPlan& plan, const FalsificationRequest& request,
@@ -57,7 +70,8 @@ bis::v1::FalsificationResult run_falsification(
     if (search->counterexamples_size() > 0 && same_seed)
       search->set_reproduce(reproduce_command(search->configuration(),
                                               plan.options_message,
-                                              search->counterexamples(0)));
+                                              search->counterexamples(0)) +
+                            attacker_flags(*search));
     done_before += per_search;
   }
   return result;

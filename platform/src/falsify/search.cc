@@ -1,14 +1,18 @@
 #include "falsify/search.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <thread>
 
+#include "falsify/attacker_space.h"
 #include "falsify/cmaes_batches.h"
 #include "loader/instances.h"
+#include "loader/params.h"
 #include "run/execute.h"
 #include "sim/random_stream.h"
 
@@ -23,7 +27,8 @@ constexpr double kTooFar = 1e6;
 
 struct Candidate {
   std::vector<double> x;
-  DecodedMotion motion;
+  DecodedMotion motion;  // the path space's (empty for the attacker's)
+  std::vector<std::pair<std::string, std::string>> params;  // the attacker's
   bis::v1::Episode episode;
   double objective = 0;
   bool collided = false;
@@ -55,9 +60,41 @@ std::vector<double> uniform_point(std::mt19937_64& rng, int dim) {
   return x;
 }
 
+// Runs one episode of each plan (its scenario 0) on `jobs` threads, each
+// handed to `finish` with its plan's index: the attacker's candidates differ
+// in the human's parameters, so each is a plan of its own.
+void run_each(const std::vector<RunPlan>& plans, int jobs,
+              const std::function<void(size_t, bis::v1::Episode)>& finish) {
+  ExecuteOptions one;
+  one.jobs = 1;
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i = next++; i < plans.size(); i = next++)
+      run_episodes(plans[i], one, {0}, [&](size_t, bis::v1::Episode e) {
+        finish(i, std::move(e));
+      });
+  };
+  std::vector<std::thread> threads;
+  const size_t n = std::min<size_t>(std::max(1, jobs), plans.size());
+  for (size_t t = 1; t < n; ++t) threads.emplace_back(work);
+  work();
+  for (auto& t : threads) t.join();
+}
+
 }  // namespace
 
 void check_settings(const FalsifySettings& s) {
+  if (s.space != "path" && s.space != "attacker")
+    throw std::invalid_argument("--space: expected path or attacker, got '" +
+                                s.space + "'");
+  if (s.space == "attacker" && s.objective != "distance")
+    throw std::invalid_argument(
+        "--objective: the attacker's space takes distance only (its humans "
+        "have no recording to deviate from by choice)");
+  if (s.space == "attacker" && s.max_deviation > 0)
+    throw std::invalid_argument(
+        "--max_deviation: not with --space=attacker (the attacker's path is "
+        "not bounded by a recording)");
   if (s.optimizer != "cmaes" && s.optimizer != "random")
     throw std::invalid_argument("--optimizer: expected cmaes or random, got '" +
                                 s.optimizer + "'");
@@ -96,6 +133,9 @@ bis::v1::FalsificationOptions settings_record(const FalsifySettings& s,
   o.set_max_deviation(s.max_deviation);
   o.set_objective(s.objective);
   o.set_workspace_margin(s.workspace_margin);
+  // Left unset for the default, so the records of path searches are the
+  // bytes they were.
+  if (s.space != "path") o.set_space(s.space);
   *o.mutable_options() = options;
   return o;
 }
@@ -129,6 +169,11 @@ bis::v1::Search falsify_one(const RunPlan& world, size_t config,
                             const std::function<void(size_t)>& progress) {
   const ConfigSpec& spec = world.configs.at(config);
   const int human = first_human(base.scenario);
+  const bool attacker = settings.space == "attacker";
+  if (attacker && world.human.policy == nullptr)
+    throw std::invalid_argument(
+        "falsify: the attacker's space needs the attacker as the world's "
+        "human policy");
   const int axes = static_cast<int>(
       RobotModel(*spec.robot, spec.robot_params).description().workspace_dim);
   const HumanMotionSpace space(base.scenario, human, axes,
@@ -161,19 +206,45 @@ bis::v1::Search falsify_one(const RunPlan& world, size_t config,
   bool have_best = false, have_least = false;
   uint32_t evaluations = 0;
 
+  // The attacker's candidates: one world, the human's parameters apart.
+  const bis::v1::Scenario adversarial =
+      attacker ? adversarial_scenario(base.scenario, human, name)
+               : bis::v1::Scenario();
+  auto attacker_plan = [&](const Candidate& c) {
+    RunPlan p = plan;
+    // Resolved from the same text bis run's --human_param reads.
+    p.human.policy_params =
+        resolve_params(*plan.human.policy, c.params, "--space=attacker");
+    p.scenarios = {{base.path, adversarial}};
+    return p;
+  };
+
   auto evaluate = [&](const std::vector<std::vector<double>>& xs) {
     std::vector<Candidate> batch(xs.size());
-    plan.scenarios.clear();
-    for (size_t i = 0; i < xs.size(); ++i) {
-      batch[i].x = xs[i];
-      batch[i].motion = space.decode(xs[i]);
-      plan.scenarios.push_back(
-          {base.path, candidate_scenario(base.scenario, human,
-                                         batch[i].motion.rows, name)});
+    if (attacker) {
+      std::vector<RunPlan> plans;
+      for (size_t i = 0; i < xs.size(); ++i) {
+        batch[i].x = xs[i];
+        batch[i].params = attacker_params(xs[i]);
+        plans.push_back(attacker_plan(batch[i]));
+      }
+      run_each(plans, exec.jobs, [&](size_t k, bis::v1::Episode e) {
+        batch[k].episode = std::move(e);
+      });
+    } else {
+      plan.scenarios.clear();
+      for (size_t i = 0; i < xs.size(); ++i) {
+        batch[i].x = xs[i];
+        batch[i].motion = space.decode(xs[i]);
+        plan.scenarios.push_back(
+            {base.path, candidate_scenario(base.scenario, human,
+                                           batch[i].motion.rows, name)});
+      }
+      run_episodes(plan, threads, all_episode_indices(plan),
+                   [&](size_t k, bis::v1::Episode e) {
+                     batch[k].episode = std::move(e);
+                   });
     }
-    run_episodes(
-        plan, threads, all_episode_indices(plan),
-        [&](size_t k, bis::v1::Episode e) { batch[k].episode = std::move(e); });
     std::vector<double> f(xs.size());
     for (size_t i = 0; i < xs.size(); ++i) {
       Candidate& c = batch[i];
@@ -209,7 +280,7 @@ bis::v1::Search falsify_one(const RunPlan& world, size_t config,
             .count();
     return s >= settings.budget_seconds;
   };
-  const int dim = space.dimension();
+  const int dim = attacker ? kAttackerDimension : space.dimension();
   const uint32_t lambda = settings.population;
   const uint32_t batches = settings.budget / lambda;
   // The first batch: the recording itself (x = 0) and uniform points.
@@ -241,16 +312,18 @@ bis::v1::Search falsify_one(const RunPlan& world, size_t config,
   out.set_best_objective(best.objective);
   *out.mutable_best_metrics() = best.episode.metrics();
   out.set_found(have_least);
-  if (have_least) out.set_robustness_margin(least.motion.max_deviation);
+  if (have_least && !attacker)
+    out.set_robustness_margin(least.motion.max_deviation);
 
   // The best candidate once more, traced: its collision frames, and the
   // proof that a trace does not change what was scored.
   if (have_best && best.episode.status() == bis::v1::Episode::OK) {
-    RunPlan traced = plan;
+    RunPlan traced = attacker ? attacker_plan(best) : plan;
     traced.options.trace = true;
-    traced.scenarios = {
-        {base.path,
-         candidate_scenario(base.scenario, human, best.motion.rows, name)}};
+    if (!attacker)
+      traced.scenarios = {
+          {base.path,
+           candidate_scenario(base.scenario, human, best.motion.rows, name)}};
     bis::v1::Episode e;
     run_episodes(traced, threads, {0},
                  [&](size_t, bis::v1::Episode ep) { e = std::move(ep); });
@@ -264,8 +337,24 @@ bis::v1::Search falsify_one(const RunPlan& world, size_t config,
     const auto& d = e.trace().distance();
     for (int t = 0; t < d.size(); ++t)
       if (d[t] < collision) out.add_collision_frames(static_cast<uint32_t>(t));
+    // The attacker's margin: how far from the recording the colliding
+    // attacker went (one-human worlds, whose trace holds the human).
+    if (attacker && have_least && e.trace().human_state_size() > 0)
+      out.set_robustness_margin(traced_deviation(
+          {e.trace().human_state().begin(), e.trace().human_state().end()},
+          base.scenario, human));
   }
-  if (have_least) {
+  if (have_least && attacker) {
+    // In the attacker's space the best candidate is the collision (distance
+    // ranks any contact first); its file is the world, its parameters are
+    // in the record and its reproduce command.
+    for (const auto& [pname, text] : best.params) {
+      auto* p = out.add_human_params();
+      p->set_name(pname);
+      p->set_value(std::stod(text));
+    }
+    out.add_counterexamples(write(adversarial));
+  } else if (have_least) {
     // The best candidate when it collides (it then ranks before every
     // miss), and the least-deviating collision when that is another.
     out.add_counterexamples(write(candidate_scenario(

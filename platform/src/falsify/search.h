@@ -30,9 +30,14 @@ struct FalsifySettings {
   double max_deviation = 0;            // m at length_scale 1; 0: none
   std::string objective = "distance";  // or "deviation"
   double workspace_margin = 2.0;       // m at length_scale 1
+  /// "path" (the human's path as an offset from its recording) or
+  /// "attacker" (the closed-loop attacker's parameters; the world's human
+  /// agent must then hold the attacker policy, falsify/attacker_space.h).
+  std::string space = "path";
 };
 
-/// Throws std::invalid_argument naming the flag for a setting out of range.
+/// Throws std::invalid_argument naming the flag for a setting out of range
+/// or a combination the space does not support.
 void check_settings(const FalsifySettings& settings);
 bis::v1::FalsificationOptions settings_record(const FalsifySettings& settings,
                                               const bis::v1::Options& options);
