@@ -71,7 +71,7 @@ bis_add_host_test(host_sweep_test SOURCES sweep_test.cc)
 # Sweeps across processes: shards and merge; mpirun in a BIS_WITH_MPI build
 # (ctest -L distributed).
 bis_add_host_test(host_distributed_test SOURCES distributed_test.cc
-                  LABELS distributed)
+                  falsify_mpi_test.cc LABELS distributed)
 if(BIS_WITH_MPI)
   target_compile_definitions(host_distributed_test PRIVATE
                              BIS_MPIEXEC="${MPIEXEC_EXECUTABLE}")

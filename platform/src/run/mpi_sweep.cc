@@ -227,6 +227,33 @@ std::string MpiSession::broadcast(const std::string& text) const {
   return out;
 }
 
+std::vector<std::string> MpiSession::gather(const std::string& text) const {
+  const int size = static_cast<int>(text.size());
+  std::vector<int> sizes(rank_ == 0 ? size_ : 0);
+  check(MPI_Gather(&size, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0,
+                   MPI_COMM_WORLD),
+        "MPI_Gather");
+  std::vector<int> offsets(sizes.size());
+  std::string all;
+  if (rank_ == 0) {
+    long long total = 0;
+    for (size_t r = 0; r < sizes.size(); ++r) {
+      offsets[r] = static_cast<int>(total);
+      total += sizes[r];
+    }
+    if (total > 0x7fffffff)
+      throw std::runtime_error("MPI_Gatherv: more than 2 GiB in all");
+    all.resize(static_cast<size_t>(total));
+  }
+  check(MPI_Gatherv(text.data(), size, MPI_BYTE, all.data(), sizes.data(),
+                    offsets.data(), MPI_BYTE, 0, MPI_COMM_WORLD),
+        "MPI_Gatherv");
+  std::vector<std::string> out;
+  for (size_t r = 0; r < sizes.size(); ++r)
+    out.push_back(all.substr(offsets[r], sizes[r]));
+  return out;
+}
+
 void MpiSession::abort(int code) const {
   MPI_Abort(MPI_COMM_WORLD, code);
   std::exit(code);

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "bis/result.pb.h"
 #include "run/run_plan.h"
@@ -47,6 +48,9 @@ class MpiSession {
   int sum(int value) const;
   /// A collective: rank 0's `text` on every rank.
   std::string broadcast(const std::string& text) const;
+  /// A collective: on rank 0 every rank's `text` in rank order (its own
+  /// first); empty on the others. Each text below 2 GiB.
+  std::vector<std::string> gather(const std::string& text) const;
   /// Ends every rank of the job with `code` (for errors after the ranks
   /// have started working together, where returning would leave the
   /// others waiting).

@@ -19,6 +19,9 @@ int MpiSession::sum(int value) const { return value; }
 std::string MpiSession::broadcast(const std::string& text) const {
   return text;
 }
+std::vector<std::string> MpiSession::gather(const std::string& text) const {
+  return {text};
+}
 void MpiSession::abort(int code) const { std::exit(code); }
 
 bis::v1::ResultFile execute_distributed(const MpiSession&, const RunPlan&,
