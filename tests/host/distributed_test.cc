@@ -166,18 +166,7 @@ TEST(Shards, AMalformedShardSpecIsRefused) {
 }
 
 #ifdef BIS_MPIEXEC
-// mpirun on this machine: root needs Open MPI's consent, and a 2-core
-// machine needs --oversubscribe for 3 ranks. In a sanitizer build leak
-// checks are off for the ranks: Open MPI's runtime leaks at exit from
-// components it has already unloaded, which LeakSanitizer can neither
-// attribute nor suppress (every other test checks for leaks).
-bis::testing::CommandResult mpirun(int ranks, const std::string& args) {
-  return run_command(
-      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
-      "ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" timeout 120 " +
-      std::string(BIS_MPIEXEC) + " --oversubscribe -np " +
-      std::to_string(ranks) + " " + BIS_BINARY + " " + args);
-}
+using bis::testing::mpirun;
 
 TEST(Mpi, RanksOnLocalhostGiveTheSingleProcessResult) {
   const std::string dir = scratch_dir("mpi_sweep");

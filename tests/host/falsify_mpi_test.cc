@@ -16,18 +16,10 @@ namespace {
 
 #ifdef BIS_MPIEXEC
 using bis::testing::run_bis;
-using bis::testing::run_command;
 using bis::testing::scratch_dir;
 namespace fs = std::filesystem;
 
-// As the sweep's MPI tests run it (distributed_test.cc says why).
-bis::testing::CommandResult mpirun(int ranks, const std::string& args) {
-  return run_command(
-      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
-      "ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" timeout 120 " +
-      std::string(BIS_MPIEXEC) + " --oversubscribe -np " +
-      std::to_string(ranks) + " " + BIS_BINARY + " " + args);
-}
+using bis::testing::mpirun;
 
 // The unicycle under SSA collides against several of the smoke set's
 // searched humans, so counterexamples travel between the ranks.

@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "analysis/worst_case.h"
 #include "bis/falsification.pb.h"
@@ -15,6 +14,7 @@
 #include "io/proto_io.h"
 #include "results/result_format.h"
 #include "support/command.hpp"
+#include "support/text.hpp"
 
 namespace bis::host {
 namespace {
@@ -24,10 +24,7 @@ using bis::testing::scratch_dir;
 namespace fs = std::filesystem;
 
 std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return bis::testing::read_file(p.string());
 }
 
 // ball3d/ssa at the robustness track's configuration, in the Table I world

@@ -41,6 +41,22 @@ inline std::string scratch_dir(const std::string& name) {
   return dir;
 }
 
+#ifdef BIS_MPIEXEC
+/// `bis <args>` under mpirun on this machine with `ranks` ranks: root needs
+/// Open MPI's consent, and a 2-core machine needs --oversubscribe for 3
+/// ranks. In a sanitizer build leak checks are off for the ranks: Open
+/// MPI's runtime leaks at exit from components it has already unloaded,
+/// which LeakSanitizer can neither attribute nor suppress (every other test
+/// checks for leaks).
+inline CommandResult mpirun(int ranks, const std::string& args) {
+  return run_command(
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+      "ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" timeout 120 " +
+      std::string(BIS_MPIEXEC) + " --oversubscribe -np " +
+      std::to_string(ranks) + " " + BIS_BINARY + " " + args);
+}
+#endif
+
 }  // namespace bis::testing
 
 #endif  // BIS_TESTS_SUPPORT_COMMAND_HPP_
