@@ -38,6 +38,14 @@ add_compile_options(-Wall -Wextra)
 if(BIS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # Under ASan, Eigen stops assuming that malloc returns 16-byte aligned
+  # blocks and allocates with its own offset scheme, while Debian's pagmo,
+  # built without ASan, frees the Eigen members of a cmaes object that our
+  # inlined copy constructor allocated with plain free: a bad free in every
+  # CMA-ES search. ASan's allocator does return 16-byte aligned blocks on
+  # x86-64 (its chunks and redzones are multiples of 16), so Eigen's plain
+  # malloc path is correct here, and every translation unit must agree.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 if(BIS_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
