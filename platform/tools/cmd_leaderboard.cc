@@ -54,6 +54,14 @@ DEFINE_string(tracks, "table1,paper",
               "(falsification) and disturbance ladders of every method at "
               "its Table I configuration, in --results/robustness; once it "
               "is cached, the Table I track shows a worst-case column");
+DEFINE_uint32(robustness_scenarios, 10,
+              "The robustness track's falsification: scenarios searched per "
+              "configuration (1 to 1000)");
+DEFINE_uint32(robustness_seeds, 3,
+              "The robustness track's falsification: searches per scenario "
+              "(1 to 1000)");
+DEFINE_uint32(robustness_budget, 160,
+              "The robustness track's falsification: episodes per search");
 DEFINE_int32(resamples, 2000,
              "Bootstrap resamples of the scenarios (1 to 1000000)");
 DEFINE_int32(splits, 200,
@@ -368,8 +376,11 @@ int run_leaderboard(const std::vector<std::string>& args) {
     // First, so that the worst-case column below reads its fresh result.
     std::optional<RobustnessTrack> robust;
     if (robustness)
-      robust = run_robustness_track(robustness_file, out.folder, FLAGS_plugins,
-                                    jobs, FLAGS_force, FLAGS_resamples);
+      robust = run_robustness_track(
+          robustness_file, out.folder, FLAGS_plugins, jobs, FLAGS_force,
+          FLAGS_resamples,
+          {FLAGS_robustness_scenarios, FLAGS_robustness_seeds,
+           FLAGS_robustness_budget});
     std::vector<Track> tracks = sweep_tracks(experiments, out, jobs);
     if (!FLAGS_contender.empty())
       join_contender(FLAGS_contender, out, jobs, &tracks);
@@ -381,18 +392,15 @@ int run_leaderboard(const std::vector<std::string>& args) {
     stats.splits = FLAGS_splits;
     // The worst-case column: only from a cached robustness result that is
     // current (this binary, plugins and files) and of the track's world.
-    const std::string robust_fingerprint =
-        fs::is_regular_file(robustness_file) && !tracks.empty()
-            ? robustness_fingerprint(robustness_file, FLAGS_plugins)
-            : std::string();
+    const bool robust_cache = fs::is_regular_file(robustness_file);
     std::vector<host::TrackAnalysis> analyses;
     for (const auto& t : tracks) {
       analyses.push_back(host::analyze_track(
           t.result, t.spec.title().empty() ? t.spec.name() : t.spec.title(),
           t.spec.paper_table(), stats));
-      if (!robust_fingerprint.empty())
-        analyses.back().worst_case =
-            cached_worst_case(out.folder, robust_fingerprint, t.result);
+      if (robust_cache)
+        analyses.back().worst_case = cached_worst_case(
+            out.folder, robustness_file, FLAGS_plugins, t.result);
     }
     host::write_text_file(markdown,
                           host::tracks_markdown(analyses) +

@@ -26,11 +26,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-host::FalsificationRequest track_request(const fs::path& folder, int jobs) {
+host::FalsificationRequest track_request(const fs::path& folder, int jobs,
+                                         const RobustnessSize& size) {
   host::FalsificationRequest r;
-  r.settings.budget = kRobustnessBudget;
+  r.settings.budget = size.budget;
   r.settings.seed = 1;
-  r.seeds = kRobustnessSeeds;
+  r.seeds = size.seeds;
   r.out = folder;
   r.overwrite = true;
   r.jobs = jobs;
@@ -182,33 +183,43 @@ const std::vector<Ladder>& robustness_ladders() {
   return ladders;
 }
 
-// The track's plan: the experiment on its first kRobustnessScenarios.
+// The track's plan: the experiment on its first `scenarios`.
 host::RunPlan track_plan(const std::string& experiment,
-                         const host::PluginRegistry& registry) {
+                         const host::PluginRegistry& registry,
+                         uint32_t scenarios) {
   host::RunPlan plan = host::load_experiment(experiment, registry);
-  if (plan.scenarios.size() > kRobustnessScenarios)
-    plan.scenarios.resize(kRobustnessScenarios);
+  if (plan.scenarios.size() > scenarios) plan.scenarios.resize(scenarios);
   return plan;
-}
-
-std::string robustness_fingerprint(const std::string& experiment,
-                                   const std::string& plugins) {
-  auto registry = host::load_plugins(plugins);
-  return host::input_fingerprint(experiment, track_plan(experiment, registry));
 }
 
 RobustnessTrack run_robustness_track(const std::string& experiment,
                                      const fs::path& results,
                                      const std::string& plugins, int jobs,
-                                     bool force, int resamples) {
+                                     bool force, int resamples,
+                                     const RobustnessSize& size) {
+  if (size.scenarios < 1 || size.scenarios > 1000)
+    throw std::invalid_argument(
+        "--robustness_scenarios: expected 1 to 1000, got " +
+        std::to_string(size.scenarios));
+  if (size.seeds < 1 || size.seeds > 1000)
+    throw std::invalid_argument("--robustness_seeds: expected 1 to 1000, got " +
+                                std::to_string(size.seeds));
   auto registry = host::load_plugins(plugins);
-  host::RunPlan plan = track_plan(experiment, registry);
+  host::RunPlan plan = track_plan(experiment, registry, size.scenarios);
   RobustnessTrack track;
   track.folder = results / plan.experiment;
   const fs::path result_path = track.folder / "falsification.binpb";
   const host::InputManifest inputs = host::input_manifest(experiment, plan);
   const std::string fingerprint = host::fingerprint_of(inputs);
-  host::FalsificationRequest request = track_request(track.folder, jobs);
+  host::FalsificationRequest request = track_request(track.folder, jobs, size);
+  try {
+    host::check_settings(request.settings);
+  } catch (const std::invalid_argument& e) {
+    // Its --budget is this command's --robustness_budget.
+    std::string what = e.what();
+    if (what.rfind("--budget", 0) == 0) what = "--robustness_" + what.substr(2);
+    throw std::invalid_argument(what);
+  }
   bis::v1::FalsificationOptions wanted =
       host::settings_record(request.settings, plan.options_message);
   wanted.set_seeds(request.seeds);
@@ -269,8 +280,8 @@ RobustnessTrack run_robustness_track(const std::string& experiment,
 }
 
 std::vector<host::WorstCaseRow> cached_worst_case(
-    const fs::path& results, const std::string& fingerprint,
-    const bis::v1::ResultFile& track) {
+    const fs::path& results, const std::string& experiment,
+    const std::string& plugins, const bis::v1::ResultFile& track) {
   const fs::path path = results / "robustness" / "falsification.binpb";
   if (!host::is_plain_file(path)) return {};
   bis::v1::FalsificationResult f;
@@ -279,8 +290,16 @@ std::vector<host::WorstCaseRow> cached_worst_case(
   } catch (const std::exception&) {
     return {};
   }
-  // Made by this binary with these plugins and files, else stale.
-  if (f.provenance().input_fingerprint() != fingerprint) return {};
+  // Made by this binary with these plugins and files, else stale: the
+  // fingerprint the track on as many scenarios would have now.
+  std::set<std::string> searched;
+  for (const auto& s : f.searches()) searched.insert(s.base_scenario());
+  if (searched.empty()) return {};
+  auto registry = host::load_plugins(plugins);
+  const std::string now = host::input_fingerprint(
+      experiment,
+      track_plan(experiment, registry, static_cast<uint32_t>(searched.size())));
+  if (f.provenance().input_fingerprint() != now) return {};
   // Its world must be the track's: the same options, scenarios among the
   // track's (by name; the input fingerprints already bind the files).
   bis::v1::Options a = f.options().options(), b = track.options();
@@ -324,6 +343,19 @@ std::string counterexample_list(const RobustnessTrack& t) {
   return out;
 }
 
+// "600 searches (10 scenarios x 3 seeds per configuration) of 160
+// episodes each (cmaes)", from the result itself.
+std::string search_summary(const bis::v1::FalsificationResult& f) {
+  std::set<std::string> scenarios;
+  for (const auto& s : f.searches()) scenarios.insert(s.base_scenario());
+  const auto& o = f.options();
+  return std::to_string(f.searches_size()) + " searches (" +
+         std::to_string(scenarios.size()) + " scenarios x " +
+         std::to_string(std::max(1u, o.seeds())) +
+         " seeds per configuration) of " + std::to_string(o.budget()) +
+         " episodes each (" + o.optimizer() + ")";
+}
+
 }  // namespace
 
 std::string robustness_markdown(const RobustnessTrack& t) {
@@ -332,11 +364,9 @@ std::string robustness_markdown(const RobustnessTrack& t) {
       "\n## Robustness: each method against a radical human and under "
       "disturbances (`" +
       t.folder.filename().string() + "`)\n\n### Worst case\n\n" +
-      std::to_string(f.searches_size()) + " searches (" +
-      std::to_string(kRobustnessScenarios) + " scenarios x " +
-      std::to_string(kRobustnessSeeds) +
-      " seeds per configuration) for a human inside the plausibility "
-      "envelope (docs/worst-case.md) who makes the robot collide.\n\n" +
+      search_summary(f) +
+      " for a human inside the plausibility envelope (docs/worst-case.md) "
+      "who makes the robot collide.\n\n" +
       host::worst_case_markdown(f, t.rows) + counterexample_list(t);
   if (!t.degradation.empty())
     out +=
@@ -354,12 +384,7 @@ std::string robustness_report(const RobustnessTrack& t) {
   host::RobustnessPage page;
   page.title = t.folder.filename().string();
   page.folder = t.folder.string();
-  const auto& o = t.falsification.options();
-  page.budget = std::to_string(t.falsification.searches_size()) +
-                " searches (" + std::to_string(kRobustnessScenarios) +
-                " scenarios x " + std::to_string(kRobustnessSeeds) +
-                " seeds per configuration) of " + std::to_string(o.budget()) +
-                " episodes each (" + o.optimizer() + ").";
+  page.budget = search_summary(t.falsification) + ".";
   page.worst = t.rows;
   page.degradation = t.degradation;
   // The page lives beside the track's folder: links go into it.
@@ -373,9 +398,7 @@ std::string robustness_report(const RobustnessTrack& t) {
 
 std::string robustness_text(const RobustnessTrack& t) {
   std::string out = "Robustness: " + t.folder.filename().string() + " (" +
-                    std::to_string(t.falsification.searches_size()) +
-                    " searches of " + std::to_string(kRobustnessBudget) +
-                    " episodes)\n\n";
+                    search_summary(t.falsification) + ")\n\n";
   char line[256];
   std::snprintf(line, sizeof line, "%-10s %-8s %6s %8s  %-14s %8s\n", "model",
                 "method", "found", "P(found)", "95% interval", "margin");

@@ -18,12 +18,16 @@
 
 namespace bis::tools {
 
-/// The track's fixed falsification: per configuration the first
-/// kRobustnessScenarios scenarios, kRobustnessSeeds searches each of
-/// kRobustnessBudget episodes (CMA-ES, batches of 16, seeds 1, 2, 3).
-inline constexpr uint32_t kRobustnessScenarios = 10;
-inline constexpr uint32_t kRobustnessSeeds = 3;
-inline constexpr uint32_t kRobustnessBudget = 160;
+/// The track's falsification: per configuration the first `scenarios`
+/// scenarios, `seeds` searches each (seeds 1, 2, ...) of `budget` episodes
+/// (CMA-ES, batches of 16). The defaults are the track's; smaller ones give
+/// a quicker, coarser look (and a result of other inputs: the cache and the
+/// worst-case column keep them apart).
+struct RobustnessSize {
+  uint32_t scenarios = 10;
+  uint32_t seeds = 3;
+  uint32_t budget = 160;
+};
 
 /// The track's disturbance ladders: each disturbance alone at these values
 /// (and 0, off), every other one off. Chosen to run from barely noticeable
@@ -58,21 +62,18 @@ struct RobustnessTrack {
 RobustnessTrack run_robustness_track(const std::string& experiment,
                                      const std::filesystem::path& results,
                                      const std::string& plugins, int jobs,
-                                     bool force, int resamples);
-
-/// The input fingerprint the track's falsification of `experiment` has
-/// when it is current (this binary, these plugins and files).
-std::string robustness_fingerprint(const std::string& experiment,
-                                   const std::string& plugins);
+                                     bool force, int resamples,
+                                     const RobustnessSize& size);
 
 /// The cached falsification in `results`/robustness, when there is one,
-/// it is current (its input fingerprint is `fingerprint`, from
-/// robustness_fingerprint) and it ran in `track`'s world (the same
-/// options, its scenarios among the track's): the rows of a leaderboard's
-/// worst-case column. Empty otherwise.
+/// it is current (its input fingerprint is the one the track of
+/// `experiment` on as many scenarios would have now: this binary, these
+/// plugins and files) and it ran in `track`'s world (the same options, its
+/// scenarios among the track's): the rows of a leaderboard's worst-case
+/// column. Empty otherwise.
 std::vector<host::WorstCaseRow> cached_worst_case(
-    const std::filesystem::path& results, const std::string& fingerprint,
-    const bis::v1::ResultFile& track);
+    const std::filesystem::path& results, const std::string& experiment,
+    const std::string& plugins, const bis::v1::ResultFile& track);
 
 /// The track as Markdown (heading, what was run, the worst-case table,
 /// the counterexamples, the degradation tables), as the HTML report (to be

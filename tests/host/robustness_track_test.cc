@@ -53,16 +53,29 @@ TEST(RobustnessTrack, RunsIsReusedAndFeedsTheWorstCaseColumnWhileCurrent) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find("worst case"), std::string::npos) << r.output;
 
-  r = run_bis("leaderboard --tracks=robustness --results=" + dir);
+  // A size out of range is refused before anything runs.
+  r = run_bis("leaderboard --tracks=robustness --results=" + dir +
+              " --robustness_budget=3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output,
+            "bis leaderboard: --robustness_budget: expected at least "
+            "--population (16) and at most 100000000, got 3\n");
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "robustness"));
+
+  // A small falsification (the ladders are the track's own): 2 scenarios,
+  // 1 seed, 32 episodes per search.
+  const std::string small =
+      " --robustness_scenarios=2 --robustness_seeds=1 --robustness_budget=32";
+  r = run_bis("leaderboard --tracks=robustness --results=" + dir + small);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const fs::path folder = fs::path(dir) / "robustness";
   bis::v1::FalsificationResult f;
   read_proto(folder / "falsification.binpb", &f);
-  // 20 configurations x 10 scenarios x 3 seeds, every counterexample there.
-  ASSERT_EQ(f.searches_size(), 600);
+  // 20 configurations x 2 scenarios x 1 seed, every counterexample there.
+  ASSERT_EQ(f.searches_size(), 40);
   int ssa_found = 0, ssa_searches = 0;
   for (const auto& s : f.searches()) {
-    EXPECT_EQ(s.evaluations(), 160u);
+    EXPECT_EQ(s.evaluations(), 32u);
     for (const auto& c : s.counterexamples())
       EXPECT_TRUE(fs::is_regular_file(folder / c)) << c;
     if (s.configuration().robot() == "ball3d" &&
@@ -71,7 +84,7 @@ TEST(RobustnessTrack, RunsIsReusedAndFeedsTheWorstCaseColumnWhileCurrent) {
       ssa_found += s.found();
     }
   }
-  EXPECT_EQ(ssa_searches, 30);
+  EXPECT_EQ(ssa_searches, 2);
   // Every ladder: each method at 0 and three values of its disturbance,
   // and nothing else disturbed.
   for (const char* name : {"measurement_noise_scale", "actuator_lag",
@@ -95,7 +108,9 @@ TEST(RobustnessTrack, RunsIsReusedAndFeedsTheWorstCaseColumnWhileCurrent) {
   for (const char* part :
        {"### Worst case", "### Counterexamples",
         "### Degradation under disturbances", "#### `human_speed_factor`",
-        "#### `control_delay_frames`", "| ball3d | ssa | 30 | "})
+        "#### `control_delay_frames`", "| ball3d | ssa | 2 | ",
+        "40 searches (2 scenarios x 1 seeds per configuration) of 32 "
+        "episodes each (cmaes)"})
     EXPECT_NE(text.find(part), std::string::npos) << part;
   EXPECT_FALSE(fs::exists(fs::path(dir) / "leaderboard_robustness.json"));
   // Every counterexample the leaderboard links has its replay, and the
@@ -111,14 +126,34 @@ TEST(RobustnessTrack, RunsIsReusedAndFeedsTheWorstCaseColumnWhileCurrent) {
     EXPECT_NE(report.find("href=\"" + link + "\""), std::string::npos) << link;
     ++replays;
   }
-  EXPECT_GE(replays, 5);
+  EXPECT_GE(replays, 3);
 
   // A rerun reuses it and writes the same leaderboard.
-  r = run_bis("leaderboard --tracks=robustness --results=" + dir +
+  r = run_bis("leaderboard --tracks=robustness --results=" + dir + small +
               " --report=none");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("reusing"), std::string::npos);
   EXPECT_EQ(slurp(md), text);
+
+  // Another size is another falsification: not reused.
+  r = run_bis("leaderboard --tracks=robustness --results=" + dir +
+              " --robustness_scenarios=1 --robustness_seeds=1 "
+              "--robustness_budget=16 --report=none");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(
+      r.output.find("reusing " + (folder / "falsification.binpb").string()),
+      std::string::npos)
+      << r.output;
+  read_proto(folder / "falsification.binpb", &f);
+  ASSERT_EQ(f.searches_size(), 20);
+  ssa_found = ssa_searches = 0;
+  for (const auto& s : f.searches())
+    if (s.configuration().robot() == "ball3d" &&
+        s.configuration().controller_label() == "ssa") {
+      ++ssa_searches;
+      ssa_found += s.found();
+    }
+  EXPECT_EQ(ssa_searches, 1);
 
   // Now the track in the same world shows ssa's P(found) with its interval.
   r = run_bis(headline);
