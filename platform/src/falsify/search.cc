@@ -4,7 +4,9 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <mutex>
 #include <random>
 #include <stdexcept>
 #include <thread>
@@ -68,17 +70,28 @@ void run_each(const std::vector<RunPlan>& plans, int jobs,
   ExecuteOptions one;
   one.jobs = 1;
   std::atomic<size_t> next{0};
+  // The first error of any thread, rethrown here once all have stopped (an
+  // exception escaping a std::thread would end the process).
+  std::mutex failed;
+  std::exception_ptr error;
   auto work = [&] {
-    for (size_t i = next++; i < plans.size(); i = next++)
-      run_episodes(plans[i], one, {0}, [&](size_t, bis::v1::Episode e) {
-        finish(i, std::move(e));
-      });
+    try {
+      for (size_t i = next++; i < plans.size(); i = next++)
+        run_episodes(plans[i], one, {0}, [&](size_t, bis::v1::Episode e) {
+          finish(i, std::move(e));
+        });
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(failed);
+      if (!error) error = std::current_exception();
+      next = plans.size();
+    }
   };
   std::vector<std::thread> threads;
   const size_t n = std::min<size_t>(std::max(1, jobs), plans.size());
   for (size_t t = 1; t < n; ++t) threads.emplace_back(work);
   work();
   for (auto& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
 }
 
 }  // namespace
