@@ -118,3 +118,11 @@ add_library(bis_falsify STATIC
   falsify/human_motion.cc
   falsify/search.cc)
 target_link_libraries(bis_falsify PUBLIC bis_host PRIVATE Pagmo::pagmo)
+
+# bis certify's feasibility search (docs/certificates.md): beside
+# bis_falsify, whose counterexample helpers it shares, and like it the only
+# users of pagmo are the command and its tests.
+add_library(bis_certify STATIC
+  certify/certify.cc
+  certify/feasibility.cc)
+target_link_libraries(bis_certify PUBLIC bis_falsify PRIVATE Pagmo::pagmo)

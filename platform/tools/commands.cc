@@ -51,6 +51,17 @@ const std::vector<Command>& commands() {
        "robot,controller,estimation,safety_score,human,human_policy,seed,"
        "shard,frame_timing",
        &run_falsify},
+      {"certify",
+       "is a method's constraint feasible wherever it is enforced, against "
+       "every human in a bound?",
+       "bis certify --robot=NAME --controller=NAME [--param name=value ...] "
+       "[--robot_param name=value ...] [--scenario=FILE|DIR] --out=DIR "
+       "[--samples=N] [--seed=K] [--delta=D] [--human_speed=V] "
+       "[--human_acceleration=A] [--max_distance=M]",
+       "tools/cmd_certify.cc",
+       "plugins,urdf,package_path,python,out,force,scenario,robot,controller,"
+       "seed",
+       &run_certify},
       {"merge", "join the partial results of bis sweep --shard i/N",
        "bis merge SHARD.binpb... --out=FILE.binpb [--force]",
        "tools/cmd_merge.cc", "out,force", &run_merge},

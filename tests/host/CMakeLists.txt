@@ -146,3 +146,7 @@ target_link_libraries(host_falsify_test PRIVATE bis_falsify Pagmo::pagmo)
 bis_add_host_test(host_disturbance_test
                   SOURCES disturbance_test.cc disturbance_plan_test.cc
                   degradation_test.cc)
+
+# bis certify: the closed form on ball2d, counterexamples recomputed and
+# run, not-falsified configurations against humans inside the bound.
+bis_add_host_test(host_certify_test SOURCES certify_test.cc LABELS certify)

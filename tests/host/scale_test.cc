@@ -247,7 +247,7 @@ void expect_scaled(const Scenario& scaled, const Scenario& original,
 TEST(ScaleScenarioFields, ScenarioProtoHasTheFieldsScaleScenarioKnows) {
   const std::pair<const google::protobuf::Descriptor*, int> known[] = {
       {bis::v1::Scenario::descriptor(), 9},
-      {bis::v1::Agent::descriptor(), 7},
+      {bis::v1::Agent::descriptor(), 9},
       {bis::v1::Goal::descriptor(), 2},
       {bis::v1::PointState::descriptor(), 3},
       {bis::v1::Noise::descriptor(), 2},

@@ -27,6 +27,14 @@ void scale_agent(bis::v1::Agent* agent, double f) {
   }
   for (auto& row : *agent->mutable_recorded()) scale_point_state(&row, f);
   if (agent->has_initial()) scale_point_state(agent->mutable_initial(), f);
+  if (agent->has_previous()) scale_point_state(agent->mutable_previous(), f);
+  // A robot's whole state mixes lengths, angles and rates in its model's
+  // order, which only the model knows.
+  if (agent->initial_state_size() > 0)
+    throw std::invalid_argument(
+        "--scale: agent '" + agent->id() +
+        "' has an initial_state (the robot model's state, whose units bis "
+        "cannot scale); scale a scenario without one");
   agent->set_radius(agent->radius() * f);
 }
 

@@ -127,6 +127,20 @@ void validate_scenario(const bis::v1::Scenario& s,
     for (int r = 0; r < a.recorded_size(); ++r)
       expect_point_state(a.recorded(r), path,
                          where + ".recorded[" + std::to_string(r) + "]");
+    expect(a.role() == Agent::ROBOT || a.initial_state_size() == 0, path,
+           where + ".initial_state",
+           "unset for a HUMAN agent (its state is initial / recorded)");
+    expect(a.role() == Agent::HUMAN || !a.has_previous(), path,
+           where + ".previous", "unset for the ROBOT agent");
+    if (a.has_previous())
+      expect_point_state(a.previous(), path, where + ".previous");
+    expect(a.initial_state_size() <= kMaxDim, path, where + ".initial_state",
+           "at most " + std::to_string(kMaxDim) + " entries, got " +
+               std::to_string(a.initial_state_size()));
+    for (int k = 0; k < a.initial_state_size(); ++k)
+      expect_in(a.initial_state(k), -kMaxLength, kMaxLength, path,
+                where + ".initial_state[" + std::to_string(k) + "]",
+                "the model's units");
     if (a.role() == Agent::ROBOT) {
       ++robots;
       expect(a.behaviour() == Agent::BEHAVIOUR_UNSPECIFIED, path,

@@ -101,12 +101,16 @@ class SimAgent {
   void end_effector(const VecN& x, Vec3* position, Vec3* velocity);
 
   RobotModel& model() { return model_; }
+  const RobotModel& model() const { return model_; }
   const VecN& state() const { return x_; }
   const VecN& estimate() const { return filter_.mean(); }
   const VecN& last_measurement() const { return measurement_; }
   int state_dim() const { return nx_; }
   int control_dim() const { return nu_; }
   bool planar() const { return model_.description().workspace_dim == 2; }
+  /// The model's state limits (+-inf where none).
+  const VecN& x_min() const { return x_min_; }
+  const VecN& x_max() const { return x_max_; }
   const VecN& u_min() const { return u_min_; }
   const VecN& u_max() const { return u_max_; }
   GoalTracker& goals() { return goals_; }

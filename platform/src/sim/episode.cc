@@ -5,6 +5,8 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "bis/unified.hpp"
@@ -115,6 +117,37 @@ const EpisodeRequest& validated(const EpisodeRequest& req) {
   return req;
 }
 
+// Agent.initial_state, checked against the model: its dimension and its
+// state limits (the host would clip a state beyond them at once).
+VecN scenario_initial_state(const bis::v1::Agent& agent,
+                            const SimAgent& robot) {
+  const auto format_value = [](double v) {
+    std::ostringstream out;
+    out.precision(17);
+    out << v;
+    return out.str();
+  };
+  const int nx = robot.state_dim();
+  if (agent.initial_state_size() != nx)
+    throw std::invalid_argument("the ROBOT agent's initial_state has " +
+                                std::to_string(agent.initial_state_size()) +
+                                " entries; the model '" +
+                                std::string(robot.model().plugin().name()) +
+                                "' has " + std::to_string(nx) + " states");
+  VecN x(nx);
+  for (int i = 0; i < nx; ++i) {
+    x[i] = agent.initial_state(i);
+    if (!(x[i] >= robot.x_min()[i] && x[i] <= robot.x_max()[i]))
+      throw std::invalid_argument("the ROBOT agent's initial_state[" +
+                                  std::to_string(i) +
+                                  "] = " + format_value(x[i]) +
+                                  " is outside the model's state limits [" +
+                                  format_value(robot.x_min()[i]) + ", " +
+                                  format_value(robot.x_max()[i]) + "]");
+  }
+  return x;
+}
+
 MetricOptions metric_options(const EpisodeOptions& opt) {
   MetricOptions mopt;
   mopt.safe_distance = opt.safe_distance;
@@ -142,6 +175,8 @@ EpisodeStepper::State::State(const EpisodeRequest& r, Episode* e)
       nu(robot.control_dim()) {
   const bis::v1::Scenario& sc = *req.scenario;
   robot.goals() = GoalTracker(&require_robot(sc).goals(), planar);
+  if (require_robot(sc).initial_state_size() > 0)
+    robot.set_state(scenario_initial_state(require_robot(sc), robot));
   entities = make_entities({&req, &opt, planar, dt, sigma_m, sigma_u, &rng});
   n = static_cast<int>(entities.size());
   call.length_scale = sc.length_scale() == 0 ? 1.0 : sc.length_scale();

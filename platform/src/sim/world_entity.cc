@@ -105,8 +105,13 @@ class ReplayedHuman : public Human {
       view.acceleration = (hv - observed.velocity) / dt_;
     } else if (opt_.ground_truth) {
       // The finite difference of the true velocity, (v_t - v_{t-1}) / dt.
-      view.acceleration =
-          t == 0 ? Vec3::Zero() : Vec3((hv - row(t - 1).velocity) / dt_);
+      // At frame 0 only a scenario's `previous` state gives one.
+      if (t > 0)
+        view.acceleration = (hv - row(t - 1).velocity) / dt_;
+      else if (agent_.has_previous())
+        view.acceleration = (hv - previous_velocity()) / dt_;
+      else
+        view.acceleration = Vec3::Zero();
     } else {
       // The estimator predicts with the human's commanded acceleration (as
       // every BIS agent's filter does), so the platform's model treats that
@@ -141,6 +146,10 @@ class ReplayedHuman : public Human {
       out.command *= speed_;
     }
     return out;
+  }
+  // Agent.previous's velocity, as row() would read it.
+  Vec3 previous_velocity() const {
+    return speed_ * to_vec(agent_.previous().velocity(), planar_);
   }
   // Measures row r with noise and updates the estimate; the first call
   // initialises the filter, later ones predict from the last estimate with

@@ -1,0 +1,149 @@
+// bis certify: is one configuration's safety constraint feasible wherever
+// it is enforced, against every human inside a bound? (docs/certificates.md)
+#include <gflags/gflags.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "certify/certify.h"
+#include "command.h"
+#include "io/proto_io.h"
+#include "io/safe_file.h"
+#include "loader/plugin_registry.h"
+#include "results/fingerprint.h"
+#include "results/provenance.h"
+#include "single_configuration.h"
+
+DECLARE_string(plugins);
+DECLARE_string(out);
+DECLARE_bool(force);
+DECLARE_uint64(seed);
+DEFINE_uint32(samples, 100000,
+              "bis certify: states drawn uniformly from the domain");
+DEFINE_double(delta, 1e-3,
+              "bis certify: 1 - confidence of a 'not falsified' verdict's "
+              "bound on the infeasible share");
+DEFINE_double(human_speed, 2.0,
+              "bis certify: the human's speed bound per axis (m/s at "
+              "length_scale 1; the plausibility envelope's)");
+DEFINE_double(human_acceleration, 4.0,
+              "bis certify: the human's acceleration bound per axis (m/s^2 "
+              "at length_scale 1; the plausibility envelope's)");
+DEFINE_double(max_distance, 6.0,
+              "bis certify: the human's centre within this gap (m at "
+              "length_scale 1) of the robot's surface");
+DEFINE_double(workspace_half_width, 5.0,
+              "bis certify: half range (m at length_scale 1) about the "
+              "model's initial state of a state without limits");
+DEFINE_uint32(refine_starts, 32, "bis certify: worst samples refined locally");
+DEFINE_uint32(refine_evaluations, 2000,
+              "bis certify: evaluations per local refinement");
+DEFINE_uint32(counterexamples, 3,
+              "bis certify: counterexample scenarios written at most");
+
+namespace bis::tools {
+namespace {
+
+void print_certificate(const bis::v1::CertificateResult& r) {
+  std::printf("%s: %s\n", r.configuration().id().c_str(),
+              host::verdict_name(r.verdict()).c_str());
+  std::printf("  %s\n", r.reason().c_str());
+  std::printf(
+      "  human |v_i| <= %s m/s, |a_i| <= %s m/s^2, radius %s m; frame %s s\n",
+      host::format_value(r.human().speed()).c_str(),
+      host::format_value(r.human().acceleration()).c_str(),
+      host::format_value(r.human().radius()).c_str(),
+      host::format_value(r.frame_period()).c_str());
+  if (r.verdict() == bis::v1::CertificateResult::NOT_APPLICABLE ||
+      r.verdict() == bis::v1::CertificateResult::NEVER_ENFORCED)
+    return;
+  std::printf(
+      "  %u of %u sampled states enforce the constraint; %u infeasible "
+      "(%.4f, 95%% interval %.4f to %.4f)\n",
+      r.enforced_samples(), r.samples(), r.infeasible_samples(),
+      r.infeasible_fraction(), r.infeasible_fraction_low(),
+      r.infeasible_fraction_high());
+  std::printf("  worst violation of phi_dot <= xi: %s (at distance %s m)\n",
+              host::format_value(r.worst_violation()).c_str(),
+              host::format_value(r.worst().distance()).c_str());
+  if (r.verdict() == bis::v1::CertificateResult::NOT_FALSIFIED)
+    std::printf(
+        "  with confidence 1 - %s, infeasible states are under %s of the "
+        "enforced ones (sampling, not a proof)\n",
+        host::format_value(r.delta()).c_str(),
+        host::format_value(r.epsilon()).c_str());
+  for (const auto& c : r.counterexamples())
+    std::printf("  counterexample %s (violation %s): %s\n",
+                c.scenario().c_str(), host::format_value(c.violation()).c_str(),
+                c.reproduce().c_str());
+}
+
+}  // namespace
+
+int run_certify(const std::vector<std::string>& raw_args) {
+  std::vector<std::string> args = raw_args;
+  const RepeatedFlags flags = take_repeated_flags(&args);
+  if (!args.empty()) {
+    std::fprintf(stderr, "bis certify: unexpected argument '%s'\n",
+                 args[0].c_str());
+    return kExitUsage;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  bis::v1::CertificateResult result;
+  std::filesystem::path file;
+  try {
+    if (FLAGS_out.empty())
+      throw std::invalid_argument("--out: expected the result's folder");
+    if (!flags.human_params.empty() || !flags.disturbances.empty())
+      throw std::invalid_argument(
+          "--human_param and --disturbance: not for bis certify (the human "
+          "is every one inside the bound; the model is the undisturbed one)");
+    host::CertifySettings settings;
+    settings.samples = FLAGS_samples;
+    settings.seed = FLAGS_seed;
+    settings.delta = FLAGS_delta;
+    settings.human_speed = FLAGS_human_speed;
+    settings.human_acceleration = FLAGS_human_acceleration;
+    settings.max_distance = FLAGS_max_distance;
+    settings.workspace_half_width = FLAGS_workspace_half_width;
+    settings.refine_starts = FLAGS_refine_starts;
+    settings.refine_evaluations = FLAGS_refine_evaluations;
+    settings.counterexamples = FLAGS_counterexamples;
+    host::check_settings(settings);
+    auto registry = host::load_plugins(FLAGS_plugins);
+    const host::RunPlan plan =
+        single_configuration_plan(registry, flags, false);
+    const std::filesystem::path out = FLAGS_out;
+    file = out / "certificate.binpb";
+    std::error_code ec;
+    if (!FLAGS_force &&
+        std::filesystem::exists(std::filesystem::symlink_status(file, ec)))
+      throw host::FileError(file.string() +
+                            ": already exists (pass --force to replace it)");
+    std::filesystem::create_directories(out / "counterexamples");
+    result = host::certify(plan, settings, out, FLAGS_force);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+            .count();
+    host::fill_provenance(
+        result.mutable_provenance(),
+        host::plugins_used(registry, host::result_skeleton(plan), plan.human),
+        1, command_line(), wall);
+    const host::InputManifest inputs = host::input_manifest({}, plan);
+    result.mutable_provenance()->set_input_fingerprint(
+        host::fingerprint_of(inputs));
+    host::store_manifest(inputs, result.mutable_provenance());
+    host::write_proto(file, result, FLAGS_force);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bis certify: %s\n", e.what());
+    return kExitUsage;
+  }
+  print_certificate(result);
+  std::printf("certificate written to %s in %.2f s\n", file.c_str(),
+              result.provenance().wall_seconds());
+  return result.verdict() == bis::v1::CertificateResult::INFEASIBLE ? 1
+                                                                    : kExitOk;
+}
+
+}  // namespace bis::tools
