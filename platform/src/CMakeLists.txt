@@ -124,5 +124,6 @@ target_link_libraries(bis_falsify PUBLIC bis_host PRIVATE Pagmo::pagmo)
 # users of pagmo are the command and its tests.
 add_library(bis_certify STATIC
   certify/certify.cc
-  certify/feasibility.cc)
+  certify/feasibility.cc
+  certify/viability_kernel.cc)
 target_link_libraries(bis_certify PUBLIC bis_falsify PRIVATE Pagmo::pagmo)

@@ -8,6 +8,7 @@
 
 #include "certify/certify.h"
 #include "command.h"
+#include "experiment/experiment_plan.h"
 #include "io/proto_io.h"
 #include "io/safe_file.h"
 #include "loader/plugin_registry.h"
@@ -19,6 +20,7 @@ DECLARE_string(plugins);
 DECLARE_string(out);
 DECLARE_bool(force);
 DECLARE_uint64(seed);
+DECLARE_string(experiment);
 DEFINE_uint32(samples, 100000,
               "bis certify: states drawn uniformly from the domain");
 DEFINE_double(delta, 1e-3,
@@ -31,8 +33,11 @@ DEFINE_double(human_acceleration, 4.0,
               "bis certify: the human's acceleration bound per axis (m/s^2 "
               "at length_scale 1; the plausibility envelope's)");
 DEFINE_double(max_distance, 6.0,
-              "bis certify: the human's centre within this gap (m at "
-              "length_scale 1) of the robot's surface");
+              "bis certify: the human's surface within this distance (m at "
+              "length_scale 1) of the robot's surface ...");
+DEFINE_double(min_distance, 1.0,
+              "bis certify: ... and not nearer than this (m at length_scale "
+              "1; the benchmark's collision distance)");
 DEFINE_double(workspace_half_width, 5.0,
               "bis certify: half range (m at length_scale 1) about the "
               "model's initial state of a state without limits");
@@ -90,7 +95,7 @@ int run_certify(const std::vector<std::string>& raw_args) {
     return kExitUsage;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  bis::v1::CertificateResult result;
+  bis::v1::CertificateSet set;
   std::filesystem::path file;
   try {
     if (FLAGS_out.empty())
@@ -99,6 +104,11 @@ int run_certify(const std::vector<std::string>& raw_args) {
       throw std::invalid_argument(
           "--human_param and --disturbance: not for bis certify (the human "
           "is every one inside the bound; the model is the undisturbed one)");
+    if (!FLAGS_experiment.empty() &&
+        (!flags.params.empty() || !flags.robot_params.empty()))
+      throw std::invalid_argument(
+          "--param and --robot_param: not with --experiment (its grids give "
+          "them)");
     host::CertifySettings settings;
     settings.samples = FLAGS_samples;
     settings.seed = FLAGS_seed;
@@ -106,6 +116,7 @@ int run_certify(const std::vector<std::string>& raw_args) {
     settings.human_speed = FLAGS_human_speed;
     settings.human_acceleration = FLAGS_human_acceleration;
     settings.max_distance = FLAGS_max_distance;
+    settings.min_distance = FLAGS_min_distance;
     settings.workspace_half_width = FLAGS_workspace_half_width;
     settings.refine_starts = FLAGS_refine_starts;
     settings.refine_evaluations = FLAGS_refine_evaluations;
@@ -113,37 +124,54 @@ int run_certify(const std::vector<std::string>& raw_args) {
     host::check_settings(settings);
     auto registry = host::load_plugins(FLAGS_plugins);
     const host::RunPlan plan =
-        single_configuration_plan(registry, flags, false);
+        FLAGS_experiment.empty()
+            ? single_configuration_plan(registry, flags, false)
+            : host::load_experiment(FLAGS_experiment, registry);
     const std::filesystem::path out = FLAGS_out;
-    file = out / "certificate.binpb";
+    file = out / "certificates.binpb";
     std::error_code ec;
     if (!FLAGS_force &&
         std::filesystem::exists(std::filesystem::symlink_status(file, ec)))
       throw host::FileError(file.string() +
                             ": already exists (pass --force to replace it)");
     std::filesystem::create_directories(out / "counterexamples");
-    result = host::certify(plan, settings, out, FLAGS_force);
+    set.set_schema_version(1);
+    set.set_experiment(FLAGS_experiment);
+    const bool several = plan.configs.size() > 1;
+    for (size_t c = 0; c < plan.configs.size(); ++c) {
+      host::RunPlan one = plan;
+      one.configs = {plan.configs[c]};
+      *set.add_certificates() = host::certify(
+          one, settings, out, FLAGS_force,
+          several ? "c" + std::to_string(c) + "_" : std::string());
+    }
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
             .count();
     host::fill_provenance(
-        result.mutable_provenance(),
+        set.mutable_provenance(),
         host::plugins_used(registry, host::result_skeleton(plan), plan.human),
         1, command_line(), wall);
-    const host::InputManifest inputs = host::input_manifest({}, plan);
-    result.mutable_provenance()->set_input_fingerprint(
+    const host::InputManifest inputs =
+        host::input_manifest(FLAGS_experiment, plan);
+    set.mutable_provenance()->set_input_fingerprint(
         host::fingerprint_of(inputs));
-    host::store_manifest(inputs, result.mutable_provenance());
-    host::write_proto(file, result, FLAGS_force);
+    host::store_manifest(inputs, set.mutable_provenance());
+    host::write_proto(file, set, FLAGS_force);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bis certify: %s\n", e.what());
     return kExitUsage;
   }
-  print_certificate(result);
-  std::printf("certificate written to %s in %.2f s\n", file.c_str(),
-              result.provenance().wall_seconds());
-  return result.verdict() == bis::v1::CertificateResult::INFEASIBLE ? 1
-                                                                    : kExitOk;
+  bool infeasible = false;
+  for (const auto& c : set.certificates()) {
+    print_certificate(c);
+    infeasible =
+        infeasible || c.verdict() == bis::v1::CertificateResult::INFEASIBLE;
+  }
+  std::printf("%d certificate(s) written to %s in %.2f s\n",
+              set.certificates_size(), file.c_str(),
+              set.provenance().wall_seconds());
+  return infeasible ? 1 : kExitOk;
 }
 
 }  // namespace bis::tools

@@ -57,10 +57,11 @@ const std::vector<Command>& commands() {
        "bis certify --robot=NAME --controller=NAME [--param name=value ...] "
        "[--robot_param name=value ...] [--scenario=FILE|DIR] --out=DIR "
        "[--samples=N] [--seed=K] [--delta=D] [--human_speed=V] "
-       "[--human_acceleration=A] [--max_distance=M]",
+       "[--human_acceleration=A] [--max_distance=M]; bis certify "
+       "--experiment=FILE --out=DIR",
        "tools/cmd_certify.cc",
-       "plugins,urdf,package_path,python,out,force,scenario,robot,controller,"
-       "seed",
+       "plugins,urdf,package_path,python,out,force,experiment,scenario,robot,"
+       "controller,seed",
        &run_certify},
       {"merge", "join the partial results of bis sweep --shard i/N",
        "bis merge SHARD.binpb... --out=FILE.binpb [--force]",

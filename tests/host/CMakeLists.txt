@@ -150,3 +150,7 @@ bis_add_host_test(host_disturbance_test
 # bis certify: the closed form on ball2d, counterexamples recomputed and
 # run, not-falsified configurations against humans inside the bound.
 bis_add_host_test(host_certify_test SOURCES certify_test.cc LABELS certify)
+# The discriminating kernel's solver: the line's closed form, refinement.
+bis_add_host_test(host_viability_kernel_test SOURCES viability_kernel_test.cc
+                  LABELS certify)
+target_link_libraries(host_viability_kernel_test PRIVATE bis_certify)

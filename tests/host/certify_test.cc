@@ -28,10 +28,13 @@ using bis::testing::scratch_dir;
 
 const std::string kSmoke = std::string(BIS_SOURCE_DIR) + "/scenarios/smoke";
 
+// The one certificate of a single-configuration run.
 bis::v1::CertificateResult read_certificate(const std::string& dir) {
-  bis::v1::CertificateResult r;
-  read_proto(dir + "/certificate.binpb", &r);
-  return r;
+  bis::v1::CertificateSet set;
+  read_proto(dir + "/certificates.binpb", &set);
+  EXPECT_EQ(set.certificates_size(), 1);
+  return set.certificates_size() > 0 ? set.certificates(0)
+                                     : bis::v1::CertificateResult{};
 }
 
 // SSA on ball2d, speeds per axis <= 2 (robot and human), the robot's box
@@ -211,7 +214,7 @@ TEST(Certify, BadFlagsAreOneLineAndWriteNothing) {
                            " --out=" + dir + "/c");
     EXPECT_EQ(r.exit_code, 2) << flag << ": " << r.output;
     EXPECT_NE(r.output.find("bis certify: "), std::string::npos) << r.output;
-    EXPECT_FALSE(std::filesystem::exists(dir + "/c/certificate.binpb"));
+    EXPECT_FALSE(std::filesystem::exists(dir + "/c/certificates.binpb"));
   }
 }
 

@@ -57,7 +57,8 @@ class StateSpace {
       lower_.push_back(-1.0);  // z of the direction
       upper_.push_back(1.0);
     }
-    lower_.push_back(0.0);  // gap
+    min_gap_ = settings.min_distance * length_scale;
+    lower_.push_back(min_gap_);  // gap
     upper_.push_back(settings.max_distance * length_scale);
     const double speed = probe.bound().speed;
     for (int i = 0; i < dim_; ++i) {
@@ -72,6 +73,9 @@ class StateSpace {
   const std::vector<double>& upper() const { return upper_; }
   int bodies() const { return static_cast<int>(bodies_.size()); }
   int state_dim() const { return nx_; }
+  /// Whether a state is in the domain: its measured gap (over every body)
+  /// not below the least one sampled.
+  bool in_domain(const Feasibility& f) const { return f.distance >= min_gap_; }
 
   // The robot state (projected onto the model's admissible set) and the
   // human's centre and velocity at z, measured from body `body`.
@@ -106,18 +110,18 @@ class StateSpace {
  private:
   FeasibilityProbe& probe_;
   int nx_, dim_;
+  double min_gap_ = 0;
   std::vector<double> lower_, upper_;
   std::vector<bis_body> bodies_;
   std::vector<bis_segment> poses_;
 };
 
 // What refinement maximises: the violation where the constraint is
-// enforced and the human is outside the robot; elsewhere a floor below any
-// violation found there.
+// enforced in the domain; elsewhere a floor below any violation found there.
 constexpr double kNotEnforced = -1e12;
 
-double objective(const Feasibility& f) {
-  return f.enforced && f.distance > 0 ? f.violation : kNotEnforced;
+double objective(const StateSpace& space, const Feasibility& f) {
+  return f.enforced && space.in_domain(f) ? f.violation : kNotEnforced;
 }
 
 // pagmo's problem (a copyable view of the space; pagmo minimises).
@@ -127,7 +131,7 @@ struct RefineProblem {
   pagmo::vector_double fitness(const pagmo::vector_double& z) const {
     VecN x;
     Vec3 p, v;
-    return {-objective(space->evaluate(z, body, &x, &p, &v))};
+    return {-objective(*space, space->evaluate(z, body, &x, &p, &v))};
   }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
     return {space->lower(), space->upper()};
@@ -196,6 +200,10 @@ void check_settings(const CertifySettings& s) {
   require(s.max_distance > 0 && s.max_distance <= 1000,
           "--max_distance: expected a number in (0, 1000] (m), got " +
               format_value(s.max_distance));
+  require(s.min_distance >= 0 && s.min_distance < s.max_distance,
+          "--min_distance: expected a number in [0, --max_distance) (m), "
+          "got " +
+              format_value(s.min_distance));
   require(s.workspace_half_width > 0 && s.workspace_half_width <= 1000,
           "--workspace_half_width: expected a number in (0, 1000] (m), got " +
               format_value(s.workspace_half_width));
@@ -281,7 +289,7 @@ bis::v1::Scenario counterexample_scenario(
 bis::v1::CertificateResult certify(const RunPlan& plan,
                                    const CertifySettings& settings,
                                    const std::filesystem::path& out,
-                                   bool overwrite) {
+                                   bool overwrite, const std::string& prefix) {
   check_settings(settings);
   if (plan.configs.size() != 1)
     throw std::invalid_argument("certify: expected one configuration");
@@ -313,6 +321,7 @@ bis::v1::CertificateResult certify(const RunPlan& plan,
   }
   domain->set_workspace_half_width(settings.workspace_half_width * scale);
   domain->set_max_distance(settings.max_distance * scale);
+  domain->set_min_distance(settings.min_distance * scale);
   result.set_frame_period(dt);
   result.set_length_scale(scale);
   result.set_seed(settings.seed);
@@ -335,7 +344,7 @@ bis::v1::CertificateResult certify(const RunPlan& plan,
     c.body = static_cast<int>(
         std::min<double>(space.bodies() - 1, rng.uniform(0, space.bodies())));
     const Feasibility f = space.evaluate(c.z, c.body, &x, &p, &v);
-    if (!(f.enforced && f.distance > 0)) continue;
+    if (!(f.enforced && space.in_domain(f))) continue;
     ++enforced;
     solved += f.solved;
     infeasible += f.infeasible();
@@ -426,7 +435,8 @@ bis::v1::CertificateResult certify(const RunPlan& plan,
     if (repeated) continue;
     if (!out.empty()) {
       const int k = result.counterexamples_size();
-      const std::string name = base.name() + "_infeasible_" + std::to_string(k);
+      const std::string name =
+          prefix + base.name() + "_infeasible_" + std::to_string(k);
       const std::string file = "counterexamples/" + name + ".binpb";
       const bis::v1::Scenario s =
           counterexample_scenario(base, ce, bound, name);

@@ -27,9 +27,12 @@ struct CertifySettings {
   /// plausibility envelope's by default), times the scenario's scale.
   double human_speed = 2.0;
   double human_acceleration = 4.0;
-  /// Human centre within this distance (m, times the scale) of the robot's
-  /// surface.
+  /// The human's surface within this distance (m, times the scale) of the
+  /// robot's surface...
   double max_distance = 6.0;
+  /// ...and not nearer than this (m, times the scale): the benchmark's
+  /// collision distance, within which the robot has collided already.
+  double min_distance = 1.0;
   /// Half width (m, times the scale) around the model's initial state of
   /// the range of a state component without limits.
   double workspace_half_width = 5.0;
@@ -44,12 +47,13 @@ void check_settings(const CertifySettings& settings);
 /// Certifies configuration 0 of `plan` against a human of the plan's first
 /// scenario (its frame period, length_scale and first human's radius).
 /// When `out` is not empty, every counterexample becomes a scenario file
-/// under out/counterexamples/ (validated first; `overwrite` replaces). The
-/// result has no provenance yet (the command fills it).
+/// under out/counterexamples/, named with `prefix` (validated first;
+/// `overwrite` replaces).
 bis::v1::CertificateResult certify(const RunPlan& plan,
                                    const CertifySettings& settings,
                                    const std::filesystem::path& out,
-                                   bool overwrite);
+                                   bool overwrite,
+                                   const std::string& prefix = "");
 
 /// The scenario that starts from counterexample `c`: the base scenario's
 /// robot (its goals) at c's state, one replayed human at c's position and
