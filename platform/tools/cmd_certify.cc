@@ -41,6 +41,10 @@ DEFINE_double(min_distance, 1.0,
 DEFINE_double(workspace_half_width, 5.0,
               "bis certify: half range (m at length_scale 1) about the "
               "model's initial state of a state without limits");
+DEFINE_string(bound_search, "",
+              "bis certify: also find the largest factor of the human's "
+              "speed, acceleration or both bounds at which the verdict is "
+              "'not falsified'");
 DEFINE_uint32(refine_starts, 32, "bis certify: worst samples refined locally");
 DEFINE_uint32(refine_evaluations, 2000,
               "bis certify: evaluations per local refinement");
@@ -78,6 +82,27 @@ void print_certificate(const bis::v1::CertificateResult& r) {
         "enforced ones (sampling, not a proof)\n",
         host::format_value(r.delta()).c_str(),
         host::format_value(r.epsilon()).c_str());
+  if (!r.bound_search().empty()) {
+    if (r.bound_factor() < 0)
+      std::printf(
+          "  falsified at every scale of the human's %s bound, even 0 (a "
+          "human at rest)\n",
+          r.bound_search().c_str());
+    else
+      std::printf(
+          "  not falsified up to %s x the human's %s bound (|v_i| <= %s m/s, "
+          "|a_i| <= %s m/s^2)\n",
+          host::format_value(r.bound_factor()).c_str(),
+          r.bound_search().c_str(),
+          host::format_value(
+              r.human().speed() *
+              (r.bound_search() == "acceleration" ? 1.0 : r.bound_factor()))
+              .c_str(),
+          host::format_value(
+              r.human().acceleration() *
+              (r.bound_search() == "speed" ? 1.0 : r.bound_factor()))
+              .c_str());
+  }
   for (const auto& c : r.counterexamples())
     std::printf("  counterexample %s (violation %s): %s\n",
                 c.scenario().c_str(), host::format_value(c.violation()).c_str(),
@@ -122,6 +147,11 @@ int run_certify(const std::vector<std::string>& raw_args) {
     settings.refine_evaluations = FLAGS_refine_evaluations;
     settings.counterexamples = FLAGS_counterexamples;
     host::check_settings(settings);
+    if (!FLAGS_bound_search.empty() && FLAGS_bound_search != "speed" &&
+        FLAGS_bound_search != "acceleration" && FLAGS_bound_search != "both")
+      throw std::invalid_argument(
+          "--bound_search: expected speed, acceleration or both, got '" +
+          FLAGS_bound_search + "'");
     auto registry = host::load_plugins(FLAGS_plugins);
     const host::RunPlan plan =
         FLAGS_experiment.empty()
@@ -141,9 +171,15 @@ int run_certify(const std::vector<std::string>& raw_args) {
     for (size_t c = 0; c < plan.configs.size(); ++c) {
       host::RunPlan one = plan;
       one.configs = {plan.configs[c]};
-      *set.add_certificates() = host::certify(
+      bis::v1::CertificateResult& r = *set.add_certificates();
+      r = host::certify(
           one, settings, out, FLAGS_force,
           several ? "c" + std::to_string(c) + "_" : std::string());
+      if (!FLAGS_bound_search.empty()) {
+        r.set_bound_search(FLAGS_bound_search);
+        r.set_bound_factor(
+            host::largest_unfalsified_bound(one, settings, FLAGS_bound_search));
+      }
     }
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)

@@ -44,8 +44,10 @@ bis::v1::CertificateResult read_certificate(const std::string& dir) {
 // would only help), the robot braking with the whole box (sqrt(2) U along
 // the diagonal) and the human pushing with sqrt(2) A:
 //   phi_dot - xi = 2 d c - k sqrt(2) (U - A) + eta.
-double ball2d_ssa_worst(double u, double a, double eta) {
-  const double c = 4 * std::sqrt(2.0), k = 2, d = std::sqrt(4 + k * c);
+// With the human at rest (bound 0) c is the robot's speed alone, 2 sqrt(2).
+double ball2d_ssa_worst(double u, double a, double eta,
+                        double c = 4 * std::sqrt(2.0)) {
+  const double k = 2, d = std::sqrt(4 + k * c);
   return 2 * d * c - k * std::sqrt(2.0) * (u - a) + eta;
 }
 
@@ -75,6 +77,41 @@ TEST(Certify, Ball2dSsaWorstViolationApproachesItsClosedFormFromBelow) {
           std::log(1 / c.delta()) / static_cast<double>(c.enforced_samples()));
     }
   }
+}
+
+TEST(Certify, AHumanAtRestGivesTheClosedFormOfTheRobotsOwnSpeed) {
+  // SSA's defaults (eta = 10) on ball2d: infeasible even then.
+  const std::string dir = scratch_dir("certify_at_rest");
+  const auto r = run_bis(
+      "certify --robot=ball2d --controller=ssa --param bounded=true "
+      "--human_speed=0 --human_acceleration=0 --scenario=" +
+      kSmoke + "/scenario_000.txtpb --out=" + dir);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const double truth = ball2d_ssa_worst(4, 0, 10, 2 * std::sqrt(2.0));
+  const auto cert = read_certificate(dir);
+  EXPECT_LE(cert.worst_violation(), truth + 1e-9) << r.output;
+  EXPECT_GE(cert.worst_violation(), truth - 0.01) << r.output;
+  EXPECT_EQ(cert.worst().human_velocity().x(), 0);
+}
+
+TEST(Certify, TheBoundSearchFindsTheClosedFormsLargestHumanAcceleration) {
+  // ball2d_ssa_worst(20, A, 10) = 0 at A* = 20 - (2 d c + 10) / (k sqrt 2).
+  const double c = 4 * std::sqrt(2.0), d = std::sqrt(4 + 2 * c);
+  const double a_star = 20 - (2 * d * c + 10) / (2 * std::sqrt(2.0));
+  ASSERT_NEAR(ball2d_ssa_worst(20, a_star, 10), 0, 1e-9);
+  const std::string dir = scratch_dir("certify_bound_search");
+  const auto r = run_bis(
+      "certify --robot=ball2d --robot_param max_acceleration=20 "
+      "--controller=ssa --param bounded=true --bound_search=acceleration "
+      "--scenario=" +
+      kSmoke + "/scenario_000.txtpb --out=" + dir);
+  const auto cert = read_certificate(dir);
+  EXPECT_EQ(cert.bound_search(), "acceleration") << r.output;
+  const double found = cert.bound_factor() * cert.human().acceleration();
+  // Bisection to 1/1024 of the bound below the threshold; a search that
+  // missed the worst state would overshoot it.
+  EXPECT_LE(found, a_star + 1e-3) << r.output;
+  EXPECT_GE(found, a_star - 4.0 / 1024 - 1e-9) << r.output;
 }
 
 TEST(Certify, ACounterexampleIsInfeasibleRecomputedAndInItsFirstFrame) {
@@ -209,7 +246,8 @@ TEST(Certify, BadFlagsAreOneLineAndWriteNothing) {
   const std::string dir = scratch_dir("certify_bad");
   for (const std::string flag :
        {"--samples=0", "--delta=1", "--human_speed=-1", "--max_distance=0",
-        "--disturbance human_speed_factor=2"}) {
+        "--disturbance human_speed_factor=2", "--bound_search=radius",
+        "--min_distance=7"}) {
     const auto r = run_bis("certify --robot=ball2d --controller=ssa " + flag +
                            " --out=" + dir + "/c");
     EXPECT_EQ(r.exit_code, 2) << flag << ": " << r.output;

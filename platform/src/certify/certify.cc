@@ -340,7 +340,10 @@ bis::v1::CertificateResult certify(const RunPlan& plan,
     Candidate c;
     c.z.resize(dims);
     for (size_t i = 0; i < dims; ++i)
-      c.z[i] = rng.uniform(space.lower()[i], space.upper()[i]);
+      // (A bound of 0, a human at rest, leaves an axis of no width.)
+      c.z[i] = space.upper()[i] > space.lower()[i]
+                   ? rng.uniform(space.lower()[i], space.upper()[i])
+                   : space.lower()[i];
     c.body = static_cast<int>(
         std::min<double>(space.bodies() - 1, rng.uniform(0, space.bodies())));
     const Feasibility f = space.evaluate(c.z, c.body, &x, &p, &v);
@@ -450,6 +453,31 @@ bis::v1::CertificateResult certify(const RunPlan& plan,
     *result.add_counterexamples() = ce;
   }
   return result;
+}
+
+double largest_unfalsified_bound(const RunPlan& plan,
+                                 const CertifySettings& settings,
+                                 const std::string& which) {
+  if (which != "speed" && which != "acceleration" && which != "both")
+    throw std::invalid_argument(
+        "--bound_search: expected speed, acceleration or both, got '" + which +
+        "'");
+  auto holds = [&](double f) {
+    CertifySettings scaled = settings;
+    if (which != "acceleration") scaled.human_speed *= f;
+    if (which != "speed") scaled.human_acceleration *= f;
+    scaled.counterexamples = 0;
+    return certify(plan, scaled, {}, false).verdict() ==
+           bis::v1::CertificateResult::NOT_FALSIFIED;
+  };
+  if (holds(1.0)) return 1.0;
+  if (!holds(0.0)) return -1.0;
+  double lo = 0.0, hi = 1.0;  // holds at lo, not at hi
+  for (int i = 0; i < 10; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (holds(mid) ? lo : hi) = mid;
+  }
+  return lo;
 }
 
 }  // namespace bis::host

@@ -55,6 +55,15 @@ bis::v1::CertificateResult certify(const RunPlan& plan,
                                    bool overwrite,
                                    const std::string& prefix = "");
 
+/// The largest factor f in [0, 1] (bisection to 1/1024) by which the
+/// human's bound `which` ("speed", "acceleration" or "both") of `settings`
+/// can be scaled with configuration 0 of `plan` still NOT_FALSIFIED (the
+/// same samples at every f, so the verdicts nest); -1 when even f = 0 is
+/// falsified. Every verdict is a sampling one, as certify's.
+double largest_unfalsified_bound(const RunPlan& plan,
+                                 const CertifySettings& settings,
+                                 const std::string& which);
+
 /// The scenario that starts from counterexample `c`: the base scenario's
 /// robot (its goals) at c's state, one replayed human at c's position and
 /// velocity, having had c's acceleration over the frame before
