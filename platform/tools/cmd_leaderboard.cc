@@ -398,9 +398,14 @@ int run_leaderboard(const std::vector<std::string>& args) {
       analyses.push_back(host::analyze_track(
           t.result, t.spec.title().empty() ? t.spec.name() : t.spec.title(),
           t.spec.paper_table(), stats));
-      if (robust_cache)
+      if (robust_cache) {
         analyses.back().worst_case = cached_worst_case(
             out.folder, robustness_file, FLAGS_plugins, t.result);
+        // Beside the worst case only: the same configurations.
+        if (!analyses.back().worst_case.empty())
+          analyses.back().certificates =
+              cached_certificates(out.folder, robustness_file, FLAGS_plugins);
+      }
     }
     host::write_text_file(markdown,
                           host::tracks_markdown(analyses) +

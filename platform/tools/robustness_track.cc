@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "certify/certify.h"
 #include "command.h"
 #include "experiment/experiment_plan.h"
 #include "falsify/falsification_run.h"
@@ -25,6 +26,15 @@ namespace bis::tools {
 namespace fs = std::filesystem;
 
 namespace {
+
+// The track's plan: the experiment on its first `scenarios`.
+host::RunPlan track_plan(const std::string& experiment,
+                         const host::PluginRegistry& registry,
+                         uint32_t scenarios) {
+  host::RunPlan plan = host::load_experiment(experiment, registry);
+  if (plan.scenarios.size() > scenarios) plan.scenarios.resize(scenarios);
+  return plan;
+}
 
 host::FalsificationRequest track_request(const fs::path& folder, int jobs,
                                          const RobustnessSize& size) {
@@ -84,6 +94,39 @@ std::vector<host::DegradationRow> run_ladders(const std::string& experiment,
       rows.push_back(std::move(row));
   }
   return rows;
+}
+
+// Certifies every configuration of the track (bis certify's defaults)
+// against its first scenario, into folder/certificates.binpb: a few seconds,
+// deterministic, so it is simply redone with the track.
+bis::v1::CertificateSet certify_track(const std::string& experiment,
+                                      const host::PluginRegistry& registry,
+                                      const fs::path& folder) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const host::RunPlan plan = track_plan(experiment, registry, 1);
+  const fs::path out = folder / "certificates";
+  fs::create_directories(out / "counterexamples");
+  bis::v1::CertificateSet set;
+  set.set_schema_version(1);
+  set.set_experiment(experiment);
+  for (size_t c = 0; c < plan.configs.size(); ++c) {
+    host::RunPlan one = plan;
+    one.configs = {plan.configs[c]};
+    *set.add_certificates() = host::certify(
+        one, host::CertifySettings{}, out, true, "c" + std::to_string(c) + "_");
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+          .count();
+  host::fill_provenance(
+      set.mutable_provenance(),
+      host::plugins_used(registry, host::result_skeleton(plan), plan.human), 1,
+      command_line(), wall);
+  const host::InputManifest inputs = host::input_manifest(experiment, plan);
+  set.mutable_provenance()->set_input_fingerprint(host::fingerprint_of(inputs));
+  host::store_manifest(inputs, set.mutable_provenance());
+  host::write_proto(folder / "certificates.binpb", set, true);
+  return set;
 }
 
 // Per model and method, the search whose collision came closest to the
@@ -183,15 +226,6 @@ const std::vector<Ladder>& robustness_ladders() {
   return ladders;
 }
 
-// The track's plan: the experiment on its first `scenarios`.
-host::RunPlan track_plan(const std::string& experiment,
-                         const host::PluginRegistry& registry,
-                         uint32_t scenarios) {
-  host::RunPlan plan = host::load_experiment(experiment, registry);
-  if (plan.scenarios.size() > scenarios) plan.scenarios.resize(scenarios);
-  return plan;
-}
-
 RobustnessTrack run_robustness_track(const std::string& experiment,
                                      const fs::path& results,
                                      const std::string& plugins, int jobs,
@@ -248,6 +282,8 @@ RobustnessTrack run_robustness_track(const std::string& experiment,
           counterexample_links(track.falsification, track.folder, registry);
       track.degradation = run_ladders(experiment, track.folder, plugins, jobs,
                                       force, resamples);
+      track.certificates = certify_track(experiment, registry, track.folder);
+      track.certificate_rows = host::certificate_rows(track.certificates);
       return track;
     }
     if (!ours)
@@ -276,7 +312,27 @@ RobustnessTrack run_robustness_track(const std::string& experiment,
       counterexample_links(track.falsification, track.folder, registry);
   track.degradation =
       run_ladders(experiment, track.folder, plugins, jobs, force, resamples);
+  track.certificates = certify_track(experiment, registry, track.folder);
+  track.certificate_rows = host::certificate_rows(track.certificates);
   return track;
+}
+
+std::vector<host::CertificateRow> cached_certificates(
+    const fs::path& results, const std::string& experiment,
+    const std::string& plugins) {
+  const fs::path path = results / "robustness" / "certificates.binpb";
+  if (!host::is_plain_file(path)) return {};
+  bis::v1::CertificateSet set;
+  try {
+    host::read_proto(path, &set);
+  } catch (const std::exception&) {
+    return {};
+  }
+  auto registry = host::load_plugins(plugins);
+  const std::string now =
+      host::input_fingerprint(experiment, track_plan(experiment, registry, 1));
+  if (set.provenance().input_fingerprint() != now) return {};
+  return host::certificate_rows(set);
 }
 
 std::vector<host::WorstCaseRow> cached_worst_case(
@@ -368,6 +424,28 @@ std::string robustness_markdown(const RobustnessTrack& t) {
       " for a human inside the plausibility envelope (docs/worst-case.md) "
       "who makes the robot collide.\n\n" +
       host::worst_case_markdown(f, t.rows) + counterexample_list(t);
+  if (!t.certificate_rows.empty()) {
+    out +=
+        "\n### Feasibility\n\nbis certify of each configuration "
+        "(docs/certificates.md) against the track's first scenario: is there, "
+        "wherever its constraint is enforced, a control in the box that "
+        "meets it against every human in the envelope? The share of "
+        "sampled enforced states where none does, with its 95% Wilson "
+        "interval, and the worst violation found.\n\n| model | method | "
+        "feasibility | worst violation |\n|---|---|---|---:|\n";
+    for (int i = 0; i < t.certificates.certificates_size(); ++i) {
+      const auto& c = t.certificates.certificates(i);
+      const auto& row = t.certificate_rows[i];
+      const bool measured =
+          c.verdict() == bis::v1::CertificateResult::INFEASIBLE ||
+          c.verdict() == bis::v1::CertificateResult::NOT_FALSIFIED;
+      char worst[32];
+      std::snprintf(worst, sizeof worst, "%.3g", c.worst_violation());
+      out += "| " + row.robot + " | " + row.method + " | " +
+             host::certificate_cell(row) + " | " +
+             (measured ? std::string(worst) : std::string("-")) + " |\n";
+    }
+  }
   if (!t.degradation.empty())
     out +=
         "\n### Degradation under disturbances\n\nEach disturbance alone "

@@ -49,6 +49,11 @@ struct RobustnessTrack {
   /// links relative to `folder` (each replay written there, in replays/).
   std::vector<host::CounterexampleLink> counterexamples;
   bool reused = false;  // the falsification was cached
+  /// bis certify of every configuration at its defaults against the
+  /// track's first scenario (certificates.binpb, its counterexamples in
+  /// certificates/), and its rows.
+  bis::v1::CertificateSet certificates;
+  std::vector<host::CertificateRow> certificate_rows;
 };
 
 /// Runs the track of `experiment` into `results`/NAME (NAME: the
@@ -74,6 +79,13 @@ RobustnessTrack run_robustness_track(const std::string& experiment,
 std::vector<host::WorstCaseRow> cached_worst_case(
     const std::filesystem::path& results, const std::string& experiment,
     const std::string& plugins, const bis::v1::ResultFile& track);
+
+/// The cached certificates in `results`/robustness, when their input
+/// fingerprint is the one certifying the track of `experiment` would have
+/// now: the rows of a leaderboard's feasibility column. Empty otherwise.
+std::vector<host::CertificateRow> cached_certificates(
+    const std::filesystem::path& results, const std::string& experiment,
+    const std::string& plugins);
 
 /// The track as Markdown (heading, what was run, the worst-case table,
 /// the counterexamples, the degradation tables), as the HTML report (to be

@@ -1,7 +1,7 @@
 // bis leaderboard --tracks=robustness end to end: the worst case and the
 // disturbance ladders of every method at its Table I configuration, their
-// files, their reuse, and the worst-case column a track in the same world
-// shows only while that result is current.
+// files, their reuse, and the worst-case and feasibility columns a track in
+// the same world shows only while those results are current.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "analysis/worst_case.h"
+#include "bis/certificate.pb.h"
 #include "bis/falsification.pb.h"
 #include "bis/result.pb.h"
 #include "io/proto_io.h"
@@ -166,6 +167,40 @@ TEST(RobustnessTrack, RunsIsReusedAndFeedsTheWorstCaseColumnWhileCurrent) {
   EXPECT_NE(slurp(fs::path(dir) / "leaderboard_tiny.md").find(cell),
             std::string::npos);
 
+  // And its feasibility: the certificate of ssa's configuration, its cell
+  // recomputed from the certificate's counts.
+  bis::v1::CertificateSet certs;
+  read_proto(folder / "certificates.binpb", &certs);
+  ASSERT_EQ(certs.certificates_size(), 20);
+  const bis::v1::CertificateResult* ssa = nullptr;
+  for (const auto& c : certs.certificates())
+    if (c.configuration().robot() == "ball3d" &&
+        c.configuration().controller_label() == "ssa")
+      ssa = &c;
+  ASSERT_NE(ssa, nullptr);
+  ASSERT_EQ(ssa->verdict(), bis::v1::CertificateResult::INFEASIBLE);
+  const Proportion q =
+      wilson_interval(static_cast<int>(ssa->infeasible_samples()),
+                      static_cast<int>(ssa->enforced_samples()));
+  char feasibility[96];
+  std::snprintf(feasibility, sizeof feasibility, "infeasible %.2f [%.2f, %.2f]",
+                q.value, q.low, q.high);
+  EXPECT_NE(r.output.find("feasibility"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(feasibility), std::string::npos)
+      << feasibility << r.output;
+  EXPECT_NE(slurp(fs::path(dir) / "leaderboard_tiny.md").find(feasibility),
+            std::string::npos);
+  EXPECT_NE(slurp(md).find("### Feasibility"), std::string::npos);
+  // Stale certificates: the worst case stays, the feasibility goes.
+  bis::v1::CertificateSet stale = certs;
+  stale.mutable_provenance()->set_input_fingerprint("sha256:0");
+  write_proto(folder / "certificates.binpb", stale, true);
+  r = run_bis(headline);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("worst case"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("feasibility"), std::string::npos) << r.output;
+  write_proto(folder / "certificates.binpb", certs, true);
+
   // A falsification of other inputs (here: another fingerprint) is stale:
   // no column.
   f.mutable_provenance()->set_input_fingerprint("sha256:0");
@@ -173,6 +208,7 @@ TEST(RobustnessTrack, RunsIsReusedAndFeedsTheWorstCaseColumnWhileCurrent) {
   r = run_bis(headline);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find("worst case"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("feasibility"), std::string::npos) << r.output;
 }
 
 }  // namespace

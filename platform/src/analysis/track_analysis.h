@@ -64,6 +64,9 @@ struct TrackAnalysis {
   /// this track's world (bis leaderboard's robustness track); empty: no
   /// worst-case column.
   std::vector<WorstCaseRow> worst_case;
+  /// Per (model, method) the certificate of its configuration from the same
+  /// cached robustness result (bis certify); empty: no feasibility column.
+  std::vector<CertificateRow> certificates;
 };
 
 /// Analyses `result` (which must outlive the track): trade-off points,

@@ -128,6 +128,14 @@ std::string worst_case_text(const TrackAnalysis& t, const std::string& robot,
   return "-";
 }
 
+// The feasibility cell of a method: its certificate, "-" without one.
+std::string certificate_text(const TrackAnalysis& t, const std::string& robot,
+                             const std::string& method) {
+  for (const auto& r : t.certificates)
+    if (r.robot == robot && r.method == method) return certificate_cell(r);
+  return "-";
+}
+
 }  // namespace
 
 std::vector<size_t> entry_order(const TrackModel& model) {
@@ -152,6 +160,7 @@ std::string track_text(const TrackAnalysis& t) {
            pad("P(best)", 9, true) + pad("held-out", 10, true) + "  " +
            (t.worst_case.empty() ? std::string("paper")
                                  : pad("paper", 7) + "  worst case") +
+           (t.certificates.empty() ? std::string() : "      feasibility") +
            "\n";
     for (size_t j : entry_order(m)) {
       const TrackEntry& e = m.entries[j];
@@ -165,6 +174,10 @@ std::string track_text(const TrackAnalysis& t) {
                   : pad(paper_text(e), 7) + "  " +
                         worst_case_text(t, m.robot->robot,
                                         e.method->controller_label)) +
+             (t.certificates.empty()
+                  ? std::string()
+                  : "  " + certificate_text(t, m.robot->robot,
+                                            e.method->controller_label)) +
              "\n";
     }
     out += "  " + correlation_line(*m.uncertainty) + "\n";
@@ -196,17 +209,25 @@ std::string tracks_markdown(const std::vector<TrackAnalysis>& tracks) {
            " bootstrap resamples, " + std::to_string(t.options.splits) +
            " splits.\n\n";
     const bool worst = !t.worst_case.empty();
+    const bool feasible = !t.certificates.empty();
     if (worst)
       out +=
           "Worst case: P(a collision is found) by the cached robustness "
           "track's falsification of the method's Table I configuration, "
           "with its 95% Wilson interval (its section below).\n\n";
+    if (feasible)
+      out +=
+          "Feasibility: bis certify of the same configuration against the "
+          "plausibility envelope's human (docs/certificates.md): the share "
+          "of sampled states where its constraint is enforced and no "
+          "control in the box meets it, with its 95% Wilson interval; n/a "
+          "for a method that solves no constraint.\n\n";
     out += std::string(
                "| model | method | score | 95% interval | P(null) | P(best) | "
                "held-out | paper |") +
-           (worst ? " worst case |" : "") +
+           (worst ? " worst case |" : "") + (feasible ? " feasibility |" : "") +
            "\n|---|---|---:|---|---:|---:|---:|---:|" + (worst ? "---|" : "") +
-           "\n";
+           (feasible ? "---|" : "") + "\n";
     for (const auto& m : t.models) {
       double best = -1;
       for (const auto& e : m.entries) best = std::max(best, p_best(e));
@@ -226,6 +247,11 @@ std::string tracks_markdown(const std::vector<TrackAnalysis>& tracks) {
                                             e.method->controller_label) +
                             " |"
                       : "") +
+               (feasible ? " " +
+                               certificate_text(t, m.robot->robot,
+                                                e.method->controller_label) +
+                               " |"
+                         : "") +
                "\n";
       }
     }

@@ -127,4 +127,38 @@ std::string worst_case_markdown(const bis::v1::FalsificationResult& result,
   return out;
 }
 
+std::vector<CertificateRow> certificate_rows(
+    const bis::v1::CertificateSet& set) {
+  std::vector<CertificateRow> rows;
+  for (const auto& c : set.certificates()) {
+    CertificateRow row;
+    row.robot = c.configuration().robot();
+    row.method = c.configuration().controller_label().empty()
+                     ? c.configuration().controller()
+                     : c.configuration().controller_label();
+    row.verdict = c.verdict();
+    row.infeasible = {c.infeasible_fraction(), c.infeasible_fraction_low(),
+                      c.infeasible_fraction_high()};
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::string certificate_cell(const CertificateRow& row) {
+  switch (row.verdict) {
+    case bis::v1::CertificateResult::INFEASIBLE:
+      return "infeasible " + fixed(row.infeasible.value, 2) + " [" +
+             fixed(row.infeasible.low, 2) + ", " +
+             fixed(row.infeasible.high, 2) + "]";
+    case bis::v1::CertificateResult::NOT_FALSIFIED:
+      return "not falsified";
+    case bis::v1::CertificateResult::NOT_APPLICABLE:
+      return "n/a";
+    case bis::v1::CertificateResult::NEVER_ENFORCED:
+      return "never enforced";
+    default:
+      return "-";
+  }
+}
+
 }  // namespace bis::host

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "bis/certificate.pb.h"
 #include "bis/falsification.pb.h"
 
 namespace bis::host {
@@ -45,6 +46,25 @@ std::vector<WorstCaseRow> worst_case_rows(
 /// A Markdown table of the rows, with the budget and what the margin means.
 std::string worst_case_markdown(const bis::v1::FalsificationResult& result,
                                 const std::vector<WorstCaseRow>& rows);
+
+/// One configuration's certificate (bis certify), as a leaderboard shows
+/// it beside the method.
+struct CertificateRow {
+  std::string robot;
+  std::string method;  // its controller label
+  bis::v1::CertificateResult::Verdict verdict{};
+  /// The share of sampled enforced states that are infeasible, with its
+  /// 95% Wilson interval.
+  Proportion infeasible;
+};
+
+/// Rows in the set's order.
+std::vector<CertificateRow> certificate_rows(
+    const bis::v1::CertificateSet& set);
+
+/// A row's cell: "infeasible 0.59 [0.59, 0.60]", "not falsified", "n/a" (a
+/// method with no constraint) or "never enforced".
+std::string certificate_cell(const CertificateRow& row);
 
 }  // namespace bis::host
 
