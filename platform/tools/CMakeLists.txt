@@ -4,7 +4,7 @@ add_executable(bis
   cmd_diff.cc cmd_export.cc
   cmd_generate.cc cmd_plugins.cc cmd_run.cc cmd_sweep.cc cmd_leaderboard.cc cmd_frontier.cc)
 target_sources(bis PRIVATE cmd_report.cc cmd_replay.cc cmd_merge.cc
-  cmd_import_original.cc cmd_falsify.cc cmd_certify.cc single_configuration.cc
+  cmd_import_original.cc cmd_falsify.cc cmd_certify.cc cmd_kernel.cc single_configuration.cc
   leaderboard_files.cc robustness_track.cc)
 target_link_libraries(bis PRIVATE bis_host bis_falsify bis_certify gflags)
 target_include_directories(bis PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

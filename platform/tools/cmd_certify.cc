@@ -27,8 +27,8 @@ DEFINE_double(delta, 1e-3,
               "bis certify: 1 - confidence of a 'not falsified' verdict's "
               "bound on the infeasible share");
 DEFINE_double(human_speed, 2.0,
-              "bis certify: the human's speed bound per axis (m/s at "
-              "length_scale 1; the plausibility envelope's)");
+              "bis certify, bis kernel: the human's speed bound per axis (m/s "
+              "at length_scale 1; the plausibility envelope's)");
 DEFINE_double(human_acceleration, 4.0,
               "bis certify: the human's acceleration bound per axis (m/s^2 "
               "at length_scale 1; the plausibility envelope's)");

@@ -34,6 +34,7 @@ int run_sweep(const std::vector<std::string>& args);
 int run_merge(const std::vector<std::string>& args);
 int run_falsify(const std::vector<std::string>& args);
 int run_certify(const std::vector<std::string>& args);
+int run_kernel(const std::vector<std::string>& args);
 int run_leaderboard(const std::vector<std::string>& args);
 int run_report(const std::vector<std::string>& args);
 int run_replay(const std::vector<std::string>& args);

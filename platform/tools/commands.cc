@@ -63,6 +63,14 @@ const std::vector<Command>& commands() {
        "plugins,urdf,package_path,python,out,force,experiment,scenario,robot,"
        "controller,seed",
        &run_certify},
+      {"kernel",
+       "the viable set of a planar double integrator against a kinematic "
+       "human (Hamilton-Jacobi ground truth)",
+       "bis kernel --robot=ball2d [--robot_param name=value ...] "
+       "[--scenario=FILE] --out=FILE [--points=41] [--step=0.1] "
+       "[--horizon=3] [--extent=6] [--human_speed=2] [--jobs=N]",
+       "tools/cmd_kernel.cc", "plugins,out,force,jobs,scenario,robot",
+       &run_kernel},
       {"merge", "join the partial results of bis sweep --shard i/N",
        "bis merge SHARD.binpb... --out=FILE.binpb [--force]",
        "tools/cmd_merge.cc", "out,force", &run_merge},

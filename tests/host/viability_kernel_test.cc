@@ -11,6 +11,10 @@
 
 #include <cmath>
 
+#include "bis/certificate.pb.h"
+#include "io/proto_io.h"
+#include "support/command.hpp"
+
 namespace bis::host {
 namespace {
 
@@ -128,6 +132,62 @@ TEST(ViabilityKernel,
     }
   EXPECT_GT(plane_inside, 0);
   EXPECT_GE(plane_inside, line_inside * 0.7);
+}
+
+TEST(ViabilityKernel, ThePlanesFiniteHorizonKernelHasSettledByThreeSeconds) {
+  // The robot matches any velocity within (V_r + W) / U = 1 s; surviving
+  // 1.5 s and 3 s are then the same states (the default horizon is 3 s).
+  KernelProblem p = line(13, 0.1);
+  p.axes = 2;
+  p.human_speed = 2;
+  p.extent = 6;  // room to flee: the clamped edge is no wall
+  p.horizon = 1.5;
+  const ViabilityKernel short_one = solve_viability_kernel(p, 2);
+  p.horizon = 3;
+  const ViabilityKernel long_one = solve_viability_kernel(p, 2);
+  EXPECT_EQ(short_one.iterations(), 15);
+  EXPECT_EQ(long_one.iterations(), 30);
+  size_t differ = 0;
+  for (size_t i = 0; i < long_one.values().size(); ++i)
+    differ += (short_one.values()[i] > 0) != (long_one.values()[i] > 0);
+  EXPECT_EQ(differ, 0u);
+  EXPECT_GT(long_one.kernel_fraction(), 0.5);
+  EXPECT_LT(long_one.kernel_fraction(), 1.0);
+}
+
+TEST(ViabilityKernel, TheCommandReadsBall2dsBoundsAndRefusesOtherModels) {
+  const std::string dir = bis::testing::scratch_dir("kernel_cli");
+  const auto r = bis::testing::run_bis(
+      "kernel --robot=ball2d --robot_param max_acceleration=8 --points=9 "
+      "--out=" +
+      dir + "/k.binpb");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  bis::v1::ViabilityKernelFile file;
+  read_proto(dir + "/k.binpb", &file);
+  // The same game set up by hand: U from the parameter, V_r and W 2 m/s,
+  // d_c the collision distance of 1 m (radii 0), the defaults' grid.
+  KernelProblem p;
+  p.axes = 2;
+  p.robot_acceleration = 8;
+  p.robot_speed = 2;
+  p.human_speed = 2;
+  p.collision_distance = 1;
+  p.step = 0.1;
+  p.horizon = 3;
+  p.extent = 6;
+  p.points = 9;
+  const ViabilityKernel k = solve_viability_kernel(p, 1);
+  ASSERT_EQ(file.values_size(), static_cast<int>(k.values().size()));
+  for (size_t i = 0; i < k.values().size(); ++i)
+    ASSERT_EQ(file.values(static_cast<int>(i)), k.values()[i]) << i;
+  EXPECT_EQ(file.robot_acceleration(), 8);
+  EXPECT_DOUBLE_EQ(file.kernel_fraction(), k.kernel_fraction());
+  const auto refused = bis::testing::run_bis(
+      "kernel --robot=unicycle --points=9 --out=" + dir + "/u.binpb");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.output.find("needs a planar double integrator"),
+            std::string::npos)
+      << refused.output;
 }
 
 TEST(ViabilityKernel, BadProblemsNameTheirField) {

@@ -74,21 +74,9 @@ struct Grid {
   }
 };
 
-// The candidate controls per axis: both ends of the box and rest (the
-// game is linear in both controls, so the ends are where the optimum of a
-// step lies but for the interpolation; rest covers the flat cases).
-std::vector<std::array<double, kMaxAxes>> candidates(int axes, double bound) {
-  std::vector<std::array<double, kMaxAxes>> out;
-  const double values[3] = {-bound, 0.0, bound};
-  const int count = axes == 1 ? 3 : 9;
-  for (int c = 0; c < count; ++c) {
-    std::array<double, kMaxAxes> u{};
-    u[0] = values[c % 3];
-    if (axes == 2) u[1] = values[c / 3];
-    out.push_back(u);
-  }
-  return out;
-}
+// The candidate controls per axis are both ends of the box and rest: the
+// game is linear in both controls, so the ends are where a step's optimum
+// lies but for the interpolation, and rest covers the flat cases.
 
 // Runs body(t, begin, end) over [0, size) on `threads` threads, thread t
 // taking the t-th contiguous part.
@@ -129,6 +117,10 @@ void check_problem(const KernelProblem& p) {
               std::to_string(p.points));
   require(p.max_iterations >= 1 && p.max_iterations <= 100000,
           "max iterations: expected 1 to 100000");
+  require(p.horizon >= 0 && p.horizon <= 1000 &&
+              (p.horizon == 0 || p.horizon / p.step <= 100000),
+          "horizon: expected 0 (until settled) or up to 1000 s and 100000 "
+          "steps");
 }
 
 ViabilityKernel::ViabilityKernel(const KernelProblem& problem,
@@ -165,13 +157,92 @@ double ViabilityKernel::kernel_fraction() const {
   return static_cast<double>(inside) / values_.size();
 }
 
+namespace {
+
+// Where a coordinate falls: its cell on one axis and the weight of the
+// cell's upper end.
+struct Cell {
+  int cell = 0;
+  double t = 0;
+};
+
+// The cell of every grid point of axis d moved by `shift` (or, with
+// `absolute`, of the coordinate `shift(k)` itself): every step moves all
+// points of an axis by the same few amounts, so the lookups are made once.
+template <class Coordinate>
+std::vector<Cell> cells(const Grid& grid, int d, const Coordinate& at) {
+  std::vector<Cell> out(grid.n);
+  for (int k = 0; k < grid.n; ++k)
+    grid.locate(d, at(k), &out[k].cell, &out[k].t);
+  return out;
+}
+
+// Multilinear interpolation of f at the cells of the first Count axes
+// (axis j in cell[j]), the other axes at the grid indices in `base`. Count
+// is a template argument so that the 2^Count corners unroll.
+template <int Count>
+inline double blend(const std::vector<double>& f, const Grid& grid,
+                    const Cell* const* cell, size_t base) {
+  size_t origin = base;
+  for (int j = 0; j < Count; ++j)
+    origin += static_cast<size_t>(cell[j]->cell) * grid.stride[j];
+  double sum = 0;
+  for (int corner = 0; corner < (1 << Count); ++corner) {
+    double w = 1;
+    size_t at = origin;
+    for (int j = 0; j < Count; ++j) {
+      const bool up = (corner >> j) & 1;
+      w *= up ? cell[j]->t : 1 - cell[j]->t;
+      at += up ? grid.stride[j] : 0;
+    }
+    sum += w * f[at];
+  }
+  return sum;
+}
+
+inline double blend(const std::vector<double>& f, const Grid& grid,
+                    const Cell* const* cell, int count, size_t base) {
+  switch (count) {
+    case 1:
+      return blend<1>(f, grid, cell, base);
+    case 2:
+      return blend<2>(f, grid, cell, base);
+    case 4:
+      return blend<4>(f, grid, cell, base);
+    default:
+      throw std::logic_error("kernel: no interpolation over that many axes");
+  }
+}
+
+}  // namespace
+
 ViabilityKernel solve_viability_kernel(const KernelProblem& p, int threads) {
   check_problem(p);
   threads = std::clamp(threads, 1, 256);
   const Grid grid(p);
-  const int m = p.axes;
-  const auto controls = candidates(m, p.robot_acceleration);
-  const auto humans = candidates(m, p.human_speed);
+  const int m = p.axes, n = grid.n;
+  // Per axis the three choices of each player: -bound, 0, +bound (see
+  // candidates()); a player's control is one choice per axis.
+  const int choices = m == 1 ? 3 : 9;
+  const double sign[3] = {-1.0, 0.0, 1.0};
+  // human[c][k]: r grid point k moved by -w h (c: -W, 0, W); every r axis
+  // has the same grid. robot_r[j][k]: r point k moved by v_j h (v_j the
+  // velocity grid's j-th value); robot_v[c][j]: clip(v_j + u h).
+  std::vector<std::vector<Cell>> human(3), robot_v(3), robot_r(n);
+  for (int c = 0; c < 3; ++c) {
+    human[c] = cells(grid, 0, [&](int k) {
+      return grid.coordinate(0, k) - sign[c] * p.human_speed * p.step;
+    });
+    robot_v[c] = cells(grid, m, [&](int j) {
+      return std::clamp(
+          grid.coordinate(m, j) + sign[c] * p.robot_acceleration * p.step,
+          -p.robot_speed, p.robot_speed);
+    });
+  }
+  for (int j = 0; j < n; ++j)
+    robot_r[j] = cells(grid, 0, [&](int k) {
+      return grid.coordinate(0, k) + grid.coordinate(m, j) * p.step;
+    });
   std::vector<double> l(grid.size), value(grid.size), shifted(grid.size),
       next(grid.size);
   parallel(grid.size, threads, [&](int, size_t begin, size_t end) {
@@ -187,22 +258,25 @@ ViabilityKernel solve_viability_kernel(const KernelProblem& p, int threads) {
   int iteration = 0, stable = 0;
   bool converged = false;
   constexpr int kSettled = 50;
-  while (iteration < p.max_iterations && !converged) {
+  const int steps = p.horizon > 0
+                        ? static_cast<int>(std::ceil(p.horizon / p.step - 1e-9))
+                        : p.max_iterations;
+  while (iteration < steps && !converged) {
     ++iteration;
     // The human's answer: A(s, v') = min_w V(s - w h, v'), v' on the grid.
     parallel(grid.size, threads, [&](int, size_t begin, size_t end) {
       int k[kMaxDims];
-      double x[kMaxAxes];
+      const Cell* at[kMaxDims];
       for (size_t i = begin; i < end; ++i) {
         grid.indices(i, k);
         size_t base = i;
         for (int a = 0; a < m; ++a)
           base -= static_cast<size_t>(k[a]) * grid.stride[a];
         double worst = INFINITY;
-        for (const auto& w : humans) {
+        for (int c = 0; c < choices; ++c) {
           for (int a = 0; a < m; ++a)
-            x[a] = grid.coordinate(a, k[a]) - w[a] * p.step;
-          worst = std::min(worst, grid.interpolate(value, x, 0, m, base));
+            at[a] = &human[a == 0 ? c % 3 : c / 3][k[a]];
+          worst = std::min(worst, blend(value, grid, at, m, base));
         }
         shifted[i] = worst;
       }
@@ -213,19 +287,16 @@ ViabilityKernel solve_viability_kernel(const KernelProblem& p, int threads) {
     std::vector<size_t> flips(threads, 0);
     parallel(grid.size, threads, [&](int t, size_t begin, size_t end) {
       int k[kMaxDims];
-      double x[kMaxDims];
+      const Cell* at[kMaxDims];
       double local = 0;
       for (size_t i = begin; i < end; ++i) {
         grid.indices(i, k);
+        for (int a = 0; a < m; ++a) at[a] = &robot_r[k[m + a]][k[a]];
         double best = -INFINITY;
-        for (const auto& u : controls) {
-          for (int a = 0; a < m; ++a) {
-            const double v = grid.coordinate(m + a, k[m + a]);
-            x[a] = grid.coordinate(a, k[a]) + v * p.step;
-            x[m + a] =
-                std::clamp(v + u[a] * p.step, -p.robot_speed, p.robot_speed);
-          }
-          best = std::max(best, grid.interpolate(shifted, x, 0, 2 * m, 0));
+        for (int c = 0; c < choices; ++c) {
+          for (int a = 0; a < m; ++a)
+            at[m + a] = &robot_v[a == 0 ? c % 3 : c / 3][k[m + a]];
+          best = std::max(best, blend(shifted, grid, at, 2 * m, 0));
         }
         next[i] = std::min(l[i], best);
         local = std::max(local, std::abs(next[i] - value[i]));
@@ -246,7 +317,9 @@ ViabilityKernel solve_viability_kernel(const KernelProblem& p, int threads) {
     // more than 1% of a cell.
     stable = flipped == 0 ? stable + 1 : 0;
     converged = change <= 1e-9 * (1 + p.extent) ||
-                (stable >= kSettled && change <= 0.01 * grid.spacing[0]);
+                (p.horizon == 0 && stable >= kSettled &&
+                 change <= 0.01 * grid.spacing[0]) ||
+                (p.horizon > 0 && iteration == steps);
   }
   return ViabilityKernel(p, std::move(value), iteration, converged);
 }

@@ -37,6 +37,11 @@ struct KernelProblem {
   double extent = 8.0;              ///< r grid over [-extent, extent] (m)
   int points = 41;                  ///< grid points per axis (odd: 0 on it)
   int max_iterations = 2000;        ///< a safety net; converging ends it
+  /// > 0: the finite-horizon kernel, the states from which the robot
+  /// survives this long (s): exactly ceil(horizon / step) steps. 0: iterate
+  /// until the kernel settles (which interpolation's dissipation can keep
+  /// from happening when W = V_r; see solve_viability_kernel).
+  double horizon = 0;
 };
 
 /// Throws std::invalid_argument naming the field for a problem that cannot
