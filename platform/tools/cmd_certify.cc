@@ -11,6 +11,7 @@
 #include "experiment/experiment_plan.h"
 #include "io/proto_io.h"
 #include "io/safe_file.h"
+#include "loader/content_hash.h"
 #include "loader/plugin_registry.h"
 #include "results/fingerprint.h"
 #include "results/provenance.h"
@@ -45,6 +46,9 @@ DEFINE_string(bound_search, "",
               "bis certify: also find the largest factor of the human's "
               "speed, acceleration or both bounds at which the verdict is "
               "'not falsified'");
+DEFINE_string(kernel, "",
+              "bis certify: a bis kernel file of the same robot: also "
+              "compare each index's safe set with that viable set");
 DEFINE_uint32(refine_starts, 32, "bis certify: worst samples refined locally");
 DEFINE_uint32(refine_evaluations, 2000,
               "bis certify: evaluations per local refinement");
@@ -64,6 +68,16 @@ void print_certificate(const bis::v1::CertificateResult& r) {
       host::format_value(r.human().acceleration()).c_str(),
       host::format_value(r.human().radius()).c_str(),
       host::format_value(r.frame_period()).c_str());
+  if (r.has_kernel()) {
+    const auto& k = r.kernel();
+    std::printf(
+        "  against the kernel (%u states): of those it calls safe %.3f "
+        "cannot be saved [%.3f, %.3f]; of the viable ones it excludes %.3f "
+        "[%.3f, %.3f]\n",
+        k.states(), k.unsaveable_share(), k.unsaveable_low(),
+        k.unsaveable_high(), k.excluded_share(), k.excluded_low(),
+        k.excluded_high());
+  }
   if (r.verdict() == bis::v1::CertificateResult::NOT_APPLICABLE ||
       r.verdict() == bis::v1::CertificateResult::NEVER_ENFORCED)
     return;
@@ -164,6 +178,17 @@ int run_certify(const std::vector<std::string>& raw_args) {
         std::filesystem::exists(std::filesystem::symlink_status(file, ec)))
       throw host::FileError(file.string() +
                             ": already exists (pass --force to replace it)");
+    bis::v1::ViabilityKernelFile kernel;
+    if (!FLAGS_kernel.empty()) {
+      if (!host::is_plain_file(FLAGS_kernel))
+        throw host::FileError(FLAGS_kernel +
+                              ": --kernel: expected a bis kernel file");
+      host::read_proto(FLAGS_kernel, &kernel);
+      if (kernel.schema_version() != 1)
+        throw host::FileError(FLAGS_kernel +
+                              ": schema_version: expected 1, got " +
+                              std::to_string(kernel.schema_version()));
+    }
     std::filesystem::create_directories(out / "counterexamples");
     set.set_schema_version(1);
     set.set_experiment(FLAGS_experiment);
@@ -175,6 +200,9 @@ int run_certify(const std::vector<std::string>& raw_args) {
       r = host::certify(
           one, settings, out, FLAGS_force,
           several ? "c" + std::to_string(c) + "_" : std::string());
+      if (!FLAGS_kernel.empty())
+        *r.mutable_kernel() =
+            host::compare_with_kernel(one, settings, kernel, FLAGS_kernel);
       if (!FLAGS_bound_search.empty()) {
         r.set_bound_search(FLAGS_bound_search);
         r.set_bound_factor(
@@ -188,8 +216,11 @@ int run_certify(const std::vector<std::string>& raw_args) {
         set.mutable_provenance(),
         host::plugins_used(registry, host::result_skeleton(plan), plan.human),
         1, command_line(), wall);
-    const host::InputManifest inputs =
-        host::input_manifest(FLAGS_experiment, plan);
+    host::InputManifest inputs = host::input_manifest(FLAGS_experiment, plan);
+    // The kernel compared with shaped the result: its bytes are an input.
+    if (!FLAGS_kernel.empty())
+      inputs.push_back(
+          {"kernel " + FLAGS_kernel, host::content_hash(FLAGS_kernel)});
     set.mutable_provenance()->set_input_fingerprint(
         host::fingerprint_of(inputs));
     host::store_manifest(inputs, set.mutable_provenance());

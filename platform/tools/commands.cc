@@ -57,7 +57,8 @@ const std::vector<Command>& commands() {
        "bis certify --robot=NAME --controller=NAME [--param name=value ...] "
        "[--robot_param name=value ...] [--scenario=FILE|DIR] --out=DIR "
        "[--samples=N] [--seed=K] [--delta=D] [--human_speed=V] "
-       "[--human_acceleration=A] [--max_distance=M]; bis certify "
+       "[--human_acceleration=A] [--max_distance=M] [--bound_search=both] "
+       "[--kernel=FILE]; bis certify "
        "--experiment=FILE --out=DIR",
        "tools/cmd_certify.cc",
        "plugins,urdf,package_path,python,out,force,experiment,scenario,robot,"

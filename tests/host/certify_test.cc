@@ -230,6 +230,52 @@ TEST(Certify, NotFalsifiedMeansNoInfeasibleFrameAgainstHumansInTheBound) {
     EXPECT_EQ(ep.metrics().infeasible_frames(), 0) << ep.scenario();
 }
 
+TEST(Certify, AgainstTheKernelALargerDminGivesUpMoreAndAWeakIndexLetsSomeGo) {
+  const std::string dir = scratch_dir("certify_kernel");
+  const auto k =
+      run_bis("kernel --robot=ball2d --points=15 --out=" + dir + "/k.binpb");
+  ASSERT_EQ(k.exit_code, 0) << k.output;
+  auto compare = [&](const std::string& params, const std::string& name) {
+    const auto r = run_bis("certify --robot=ball2d --controller=ssa " + params +
+                           " --samples=20000 --kernel=" + dir + "/k.binpb " +
+                           "--scenario=" + kSmoke +
+                           "/scenario_000.txtpb --out=" + dir + "/" + name);
+    EXPECT_NE(r.exit_code, 2) << r.output;
+    const auto c = read_certificate(dir + "/" + name);
+    EXPECT_TRUE(c.has_kernel()) << r.output;
+    const auto& cmp = c.kernel();
+    EXPECT_EQ(
+        cmp.unsaveable_share(),
+        cmp.index_safe() > 0
+            ? static_cast<double>(cmp.safe_not_viable()) / cmp.index_safe()
+            : 0.0);
+    EXPECT_LE(cmp.safe_not_viable(), cmp.index_safe());
+    EXPECT_LE(cmp.viable_not_safe(), cmp.viable());
+    return cmp;
+  };
+  // The same states for each (same seed): a larger d_min calls fewer of
+  // them safe, so it excludes more of the kernel.
+  const auto small = compare("--param d_min=1.5 --param k=0.5", "small");
+  const auto middle = compare("", "middle");
+  const auto large = compare("--param d_min=4", "large");
+  EXPECT_EQ(small.states(), large.states());
+  EXPECT_EQ(small.viable(), large.viable());
+  EXPECT_LT(small.excluded_share(), middle.excluded_share());
+  EXPECT_LT(middle.excluded_share(), large.excluded_share());
+  // SSA's defaults call nothing safe that cannot be saved; a small d_min
+  // and gain do (fast approaches just past the collision distance).
+  EXPECT_EQ(middle.safe_not_viable(), 0u);
+  EXPECT_GT(small.safe_not_viable(), 0u);
+  // A kernel of another robot configuration is refused.
+  const auto other = run_bis(
+      "certify --robot=ball2d --robot_param max_acceleration=8 "
+      "--controller=ssa --kernel=" +
+      dir + "/k.binpb --out=" + dir + "/other");
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.output.find("is the kernel of ball2d{}"), std::string::npos)
+      << other.output;
+}
+
 TEST(Certify, CorrectionLawsAreNotApplicable) {
   const std::string dir = scratch_dir("certify_not_applicable");
   for (const std::string method : {"pfm", "sma"}) {

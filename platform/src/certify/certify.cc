@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "analysis/worst_case.h"
+#include "certify/viability_kernel.h"
 #include "falsify/falsification_run.h"
 #include "falsify/search.h"
 #include "io/proto_io.h"
@@ -178,6 +179,15 @@ bool same_state(const bis::v1::FeasibilityCounterexample& a,
   for (int i = 0; i < a.robot_state_size(); ++i)
     d += std::abs(a.robot_state(i) - b.robot_state(i));
   return d < 1e-6;
+}
+
+// A configuration's robot parameters as text, to tell two apart.
+std::string serialize_deterministic_params(const bis::v1::Configuration& c) {
+  std::string out;
+  for (const auto& p : c.robot_params())
+    out += (out.empty() ? "" : ",") + p.name() + "=" +
+           (p.choice().empty() ? format_value(p.value()) : p.choice());
+  return "{" + out + "}";
 }
 
 }  // namespace
@@ -453,6 +463,92 @@ bis::v1::CertificateResult certify(const RunPlan& plan,
     *result.add_counterexamples() = ce;
   }
   return result;
+}
+
+bis::v1::KernelComparison compare_with_kernel(
+    const RunPlan& plan, const CertifySettings& settings,
+    const bis::v1::ViabilityKernelFile& kernel, const std::string& file) {
+  const bis::v1::Configuration config = result_skeleton(plan).configurations(0);
+  if (kernel.configuration().robot() != config.robot() ||
+      serialize_deterministic_params(kernel.configuration()) !=
+          serialize_deterministic_params(config))
+    throw std::invalid_argument(
+        "--kernel: " + file + " is the kernel of " +
+        kernel.configuration().robot() +
+        serialize_deterministic_params(kernel.configuration()) + ", not of " +
+        config.robot() + serialize_deterministic_params(config));
+  KernelProblem problem;
+  problem.axes = static_cast<int>(kernel.axes());
+  problem.robot_acceleration = kernel.robot_acceleration();
+  problem.robot_speed = kernel.robot_speed();
+  problem.human_speed = kernel.human_speed();
+  problem.collision_distance = kernel.collision_distance();
+  problem.step = kernel.step();
+  problem.extent = kernel.extent();
+  problem.points = static_cast<int>(kernel.points());
+  problem.horizon = kernel.horizon();
+  const ViabilityKernel k(
+      problem, {kernel.values().begin(), kernel.values().end()},
+      static_cast<int>(kernel.iterations()), kernel.converged());
+  if (problem.axes != 2)
+    throw std::invalid_argument("--kernel: " + file +
+                                ": expected a planar kernel");
+  const ConfigSpec& spec = plan.configs[0];
+  const bis::v1::Scenario& base = plan.scenarios[0].scenario;
+  const double scale = base.length_scale() == 0 ? 1.0 : base.length_scale();
+  HumanBound bound;
+  bound.speed = problem.human_speed;
+  bound.acceleration = 0;  // the kinematic human's: its speed changes at will
+  FeasibilityProbe probe(*spec.robot, spec.robot_params, *spec.controller,
+                         spec.controller_params, base.frame_period(), scale,
+                         bound);
+  if (probe.robot().state_dim() != 4 || probe.workspace_dim() != 2)
+    throw std::invalid_argument(
+        "--kernel: the robot is not planar with 4 "
+        "states, as the kernel's game is");
+  RandomStream rng(mix64(settings.seed) ^ 0x6b65726e656cull);
+  bis::v1::KernelComparison out;
+  out.set_file(file);
+  uint32_t states = 0, safe = 0, viable = 0, safe_only = 0, viable_only = 0;
+  const double sign[3] = {-1, 0, 1};
+  for (uint32_t n = 0; n < settings.samples; ++n) {
+    const double r[2] = {rng.uniform(-problem.extent, problem.extent),
+                         rng.uniform(-problem.extent, problem.extent)};
+    const double v[2] = {
+        rng.uniform(-problem.robot_speed, problem.robot_speed),
+        rng.uniform(-problem.robot_speed, problem.robot_speed)};
+    if (std::hypot(r[0], r[1]) <= problem.collision_distance) continue;
+    ++states;
+    // The robot at r from a human at the origin (the kernel's game is
+    // translation invariant): x = (p, v), as bis kernel checked.
+    VecN x(4);
+    x << r[0], r[1], v[0], v[1];
+    double phi = -INFINITY;
+    for (int c = 0; c < 9; ++c) {
+      const Vec3 w(sign[c % 3] * bound.speed, sign[c / 3] * bound.speed, 0);
+      phi = std::max(phi, probe.phi(x, Vec3::Zero(), w));
+    }
+    const bool is_safe = phi <= 0;
+    const bool is_viable = k.contains(r, v);
+    safe += is_safe;
+    viable += is_viable;
+    safe_only += is_safe && !is_viable;
+    viable_only += is_viable && !is_safe;
+  }
+  out.set_states(states);
+  out.set_index_safe(safe);
+  out.set_viable(viable);
+  out.set_safe_not_viable(safe_only);
+  out.set_viable_not_safe(viable_only);
+  const Proportion a = wilson_interval(safe_only, safe);
+  const Proportion b = wilson_interval(viable_only, viable);
+  out.set_unsaveable_share(a.value);
+  out.set_unsaveable_low(a.low);
+  out.set_unsaveable_high(a.high);
+  out.set_excluded_share(b.value);
+  out.set_excluded_low(b.low);
+  out.set_excluded_high(b.high);
+  return out;
 }
 
 double largest_unfalsified_bound(const RunPlan& plan,

@@ -64,6 +64,15 @@ double largest_unfalsified_bound(const RunPlan& plan,
                                  const CertifySettings& settings,
                                  const std::string& which);
 
+/// Configuration 0's index against the kernel in `kernel` (read from
+/// `file`, its name as recorded): `settings.samples` relative states drawn
+/// with `settings.seed` (docs/certificates.md, "How good is each index?").
+/// Throws std::invalid_argument unless the kernel was computed for the
+/// same robot model and parameters.
+bis::v1::KernelComparison compare_with_kernel(
+    const RunPlan& plan, const CertifySettings& settings,
+    const bis::v1::ViabilityKernelFile& kernel, const std::string& file);
+
 /// The scenario that starts from counterexample `c`: the base scenario's
 /// robot (its goals) at c's state, one replayed human at c's position and
 /// velocity, having had c's acceleration over the frame before

@@ -74,6 +74,12 @@ class FeasibilityProbe {
   /// project_state first) with the human's centre at p moving at v.
   Feasibility evaluate(const VecN& x, const Vec3& p, const Vec3& v);
 
+  /// The method's energy (phi) at x against a human at p moving at v
+  /// (its acceleration 0): what it would call safe (<= 0) or not.
+  double phi(const VecN& x, const Vec3& p, const Vec3& v) {
+    return ask(x, p, v, Vec3::Zero()).phi;
+  }
+
   SimAgent& robot() { return robot_; }
   int workspace_dim() const { return dim_; }
   double dt() const { return dt_; }
