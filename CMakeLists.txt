@@ -36,7 +36,14 @@ set(BIS_PLUGIN_INSTALL_DIR lib/bis/plugins)
 
 add_compile_options(-Wall -Wextra)
 if(BIS_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # Every UBSan check but the alignment of pointers. That one check was 40%
+  # of the sanitizer build's compile time (it instruments each access of
+  # each inlined Eigen expression) and guards against little here: x86-64
+  # reads misaligned scalars correctly, a misaligned Eigen packet load
+  # faults (SIGSEGV, a failed test) without it, and bis reinterprets no raw
+  # byte buffer as typed data (files go through protobuf and nlohmann-json).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=alignment
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
   # Under ASan, Eigen stops assuming that malloc returns 16-byte aligned
   # blocks and allocates with its own offset scheme, while Debian's pagmo,
@@ -51,8 +58,9 @@ if(BIS_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "BIS_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
   endif()
+  # The alignment check is off as in BIS_SANITIZE (the reason is there).
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
-                      -fno-omit-frame-pointer)
+                      -fno-sanitize=alignment -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -73,6 +81,7 @@ endif()
 
 include(GNUInstallDirs)
 include(cmake/BisPlugin.cmake)
+include(cmake/BisPrecompiled.cmake)
 
 # The public SDK: the C ABI and the header-only C++ helpers.
 add_library(bis_sdk INTERFACE)

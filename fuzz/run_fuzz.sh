@@ -32,7 +32,11 @@ case "$target" in
 esac
 
 if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  # -O1 with line tables: libFuzzer's recommended level, and enough for
+  # the sanitizers' stack traces; a third less compile time than -O2 -g.
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=None \
+    "-DCMAKE_C_FLAGS=-O1 -gline-tables-only -DNDEBUG" \
+    "-DCMAKE_CXX_FLAGS=-O1 -gline-tables-only -DNDEBUG" \
     -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DBIS_FUZZ=ON \
     -DBIS_BUILD_TESTS=OFF -DBIS_BUILD_BENCHMARKS=OFF >/dev/null
 fi

@@ -13,6 +13,11 @@ function(bis_add_gtest name)
                              ${PROJECT_SOURCE_DIR}/tests)
   set_target_properties(${name} PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  if("bis_host" IN_LIST ARG_LIBS)
+    bis_precompile(${name} ${PROJECT_SOURCE_DIR}/tests/support/precompiled_host.hpp)
+  else()
+    bis_precompile(${name} ${PROJECT_SOURCE_DIR}/tests/support/precompiled_sdk.hpp)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()

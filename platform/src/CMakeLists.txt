@@ -87,10 +87,12 @@ if(BIS_SANITIZE)
   # instrumented caller owns, so leaving this one file uninstrumented
   # loses next to no coverage.
   set_source_files_properties(loader/content_hash.cc PROPERTIES
-    COMPILE_OPTIONS "-fno-sanitize=address,undefined;-O2")
+    COMPILE_OPTIONS "-fno-sanitize=address,undefined;-O2"
+    SKIP_PRECOMPILE_HEADERS ON)
 endif()
 target_include_directories(bis_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+bis_precompile(bis_host ${CMAKE_CURRENT_SOURCE_DIR}/precompiled.h)
 target_link_libraries(bis_host PUBLIC bis::sdk bis_proto Boost::filesystem
                       fcl nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
                       Threads::Threads)
@@ -118,6 +120,7 @@ add_library(bis_falsify STATIC
   falsify/human_motion.cc
   falsify/search.cc)
 target_link_libraries(bis_falsify PUBLIC bis_host PRIVATE Pagmo::pagmo)
+bis_precompile(bis_falsify ${CMAKE_CURRENT_SOURCE_DIR}/precompiled.h)
 
 # bis certify's feasibility search (docs/certificates.md): beside
 # bis_falsify, whose counterexample helpers it shares, and like it the only
@@ -127,3 +130,4 @@ add_library(bis_certify STATIC
   certify/feasibility.cc
   certify/viability_kernel.cc)
 target_link_libraries(bis_certify PUBLIC bis_falsify PRIVATE Pagmo::pagmo)
+bis_precompile(bis_certify ${CMAKE_CURRENT_SOURCE_DIR}/precompiled.h)
