@@ -4,33 +4,53 @@
 # Parsing them was about 60% of a typical host test's compile time, paid
 # twice per test run (the normal and the sanitizer build).
 #
-# bis_precompile(<target> <header>) gives <target> the precompiled <header>.
-# Targets that name the same header and are built the same way (position-
-# independent code for libraries, position-independent executables for
-# programs: GCC refuses a PCH built the other way) share one PCH through
-# REUSE_FROM: the first such target builds it, the others reuse it. Nothing
-# depends on it for correctness: every file still includes what it uses, a
-# PCH that does not fit is skipped by the compiler (and -Winvalid-pch says
-# so), and BIS_PRECOMPILE_HEADERS=OFF builds without.
+#   bis_define_pch(<name> HEADER <file> LIBS <targets>...)
+#   bis_use_pch(<target> <name>)
+#
+# GCC uses a PCH only where it was built the same way: the same -fPIC or
+# -fPIE, and every macro it was built with defined the same. So each kind
+# is built once per code model by an object library of its own, whose only
+# definitions are those of LIBS (which every user of the kind links too),
+# and the users take it with REUSE_FROM. Nothing depends on it for
+# correctness: every file still includes what it uses, a PCH that does not
+# fit is skipped by the compiler (-Winvalid-pch says so), and
+# -DBIS_PRECOMPILE_HEADERS=OFF builds without.
 option(BIS_PRECOMPILE_HEADERS "Precompile the common heavy headers" ON)
 
-function(bis_precompile target header)
+function(bis_define_pch name)
+  cmake_parse_arguments(ARG "" "HEADER" "LIBS" ${ARGN})
+  set_property(GLOBAL PROPERTY bis_pch_${name}_header ${ARG_HEADER})
+  set_property(GLOBAL PROPERTY bis_pch_${name}_libs ${ARG_LIBS})
+endfunction()
+
+function(bis_use_pch target name)
   if(NOT BIS_PRECOMPILE_HEADERS)
     return()
   endif()
+  get_property(header GLOBAL PROPERTY bis_pch_${name}_header)
+  get_property(libs GLOBAL PROPERTY bis_pch_${name}_libs)
+  if(NOT header)
+    message(FATAL_ERROR "bis_use_pch: no precompiled header '${name}'")
+  endif()
   get_target_property(type ${target} TYPE)
   if(type STREQUAL "EXECUTABLE")
-    set(kind exe)
+    set(model pie)
   else()
-    set(kind pic)
+    set(model pic)
   endif()
-  string(MAKE_C_IDENTIFIER "bis_pch_${header}_${kind}" key)
-  get_property(owner GLOBAL PROPERTY ${key})
-  if(owner)
-    target_precompile_headers(${target} REUSE_FROM ${owner})
-  else()
-    target_precompile_headers(${target} PRIVATE ${header})
-    set_property(GLOBAL PROPERTY ${key} ${target})
+  set(owner bis_pch_${name}_${model})
+  if(NOT TARGET ${owner})
+    add_library(${owner} OBJECT ${PROJECT_SOURCE_DIR}/cmake/pch_anchor.cc)
+    target_link_libraries(${owner} PRIVATE ${libs})
+    target_precompile_headers(${owner} PRIVATE ${header})
+    target_compile_options(${owner} PRIVATE -Winvalid-pch)
+    if(model STREQUAL "pie")
+      # Built as the programs are: CMake gives executables -fPIE, object
+      # libraries -fPIC.
+      set_target_properties(${owner} PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+      target_compile_options(${owner} PRIVATE -fPIE)
+    endif()
   endif()
+  target_precompile_headers(${target} REUSE_FROM ${owner})
   target_compile_options(${target} PRIVATE -Winvalid-pch)
 endfunction()

@@ -28,7 +28,9 @@ add_library(bis_fuzz_host STATIC
   ${src}/sim/episode_request.cc
   ${src}/sim/kalman_filter.cc
   ${src}/sim/world_entity.cc)
-bis_precompile(bis_fuzz_host ${src}/precompiled.h)
+bis_define_pch(host HEADER ${src}/precompiled.h
+               LIBS bis::sdk bis_proto Boost::filesystem)
+bis_use_pch(bis_fuzz_host host)
 target_include_directories(bis_fuzz_host PUBLIC ${src})
 target_link_libraries(bis_fuzz_host PUBLIC bis::sdk bis_proto
                       Boost::filesystem fcl ${CMAKE_DL_LIBS} Threads::Threads)

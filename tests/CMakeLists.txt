@@ -4,6 +4,15 @@ include(GoogleTest)
 # bis_add_gtest(<name> SOURCES ... [LIBS ...]): one GoogleTest program whose
 # cases ctest runs one by one. Tests may include plugin class headers
 # (plugins/<kind>/<name>/<name>.hpp) and the shared helpers in tests/support.
+# The tests' precompiled headers: gtest with the SDK's headers, or with the
+# host's (cmake/BisPrecompiled.cmake).
+bis_define_pch(sdk_tests
+  HEADER ${PROJECT_SOURCE_DIR}/tests/support/precompiled_sdk.hpp
+  LIBS bis::sdk GTest::gtest)
+bis_define_pch(host_tests
+  HEADER ${PROJECT_SOURCE_DIR}/tests/support/precompiled_host.hpp
+  LIBS bis_host GTest::gtest)
+
 function(bis_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -14,9 +23,9 @@ function(bis_add_gtest name)
   set_target_properties(${name} PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   if("bis_host" IN_LIST ARG_LIBS)
-    bis_precompile(${name} ${PROJECT_SOURCE_DIR}/tests/support/precompiled_host.hpp)
+    bis_use_pch(${name} host_tests)
   else()
-    bis_precompile(${name} ${PROJECT_SOURCE_DIR}/tests/support/precompiled_sdk.hpp)
+    bis_use_pch(${name} sdk_tests)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS "${ARG_LABELS}")

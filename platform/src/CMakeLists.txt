@@ -92,7 +92,11 @@ if(BIS_SANITIZE)
 endif()
 target_include_directories(bis_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-bis_precompile(bis_host ${CMAKE_CURRENT_SOURCE_DIR}/precompiled.h)
+# The host's precompiled header, for the host, the command and (with gtest)
+# the host tests.
+bis_define_pch(host HEADER ${CMAKE_CURRENT_SOURCE_DIR}/precompiled.h
+               LIBS bis::sdk bis_proto Boost::filesystem)
+bis_use_pch(bis_host host)
 target_link_libraries(bis_host PUBLIC bis::sdk bis_proto Boost::filesystem
                       fcl nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
                       Threads::Threads)
@@ -120,7 +124,7 @@ add_library(bis_falsify STATIC
   falsify/human_motion.cc
   falsify/search.cc)
 target_link_libraries(bis_falsify PUBLIC bis_host PRIVATE Pagmo::pagmo)
-bis_precompile(bis_falsify ${CMAKE_CURRENT_SOURCE_DIR}/precompiled.h)
+bis_use_pch(bis_falsify host)
 
 # bis certify's feasibility search (docs/certificates.md): beside
 # bis_falsify, whose counterexample helpers it shares, and like it the only
@@ -130,4 +134,4 @@ add_library(bis_certify STATIC
   certify/feasibility.cc
   certify/viability_kernel.cc)
 target_link_libraries(bis_certify PUBLIC bis_falsify PRIVATE Pagmo::pagmo)
-bis_precompile(bis_certify ${CMAKE_CURRENT_SOURCE_DIR}/precompiled.h)
+bis_use_pch(bis_certify host)

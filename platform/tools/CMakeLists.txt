@@ -8,7 +8,7 @@ target_sources(bis PRIVATE cmd_report.cc cmd_replay.cc cmd_merge.cc
   leaderboard_files.cc robustness_track.cc)
 target_link_libraries(bis PRIVATE bis_host bis_falsify bis_certify gflags)
 target_include_directories(bis PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-bis_precompile(bis ${PROJECT_SOURCE_DIR}/platform/src/precompiled.h)
+bis_use_pch(bis host)
 target_compile_definitions(bis PRIVATE BIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 install(TARGETS bis RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/

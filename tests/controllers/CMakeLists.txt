@@ -12,6 +12,10 @@ bis_add_gtest(controllers_methods_test
               SOURCES hand_example_test.cc equivalence_test.cc
                       multi_pair_test.cc
               LABELS controllers)
+# These two redefine eigen_assert before Eigen is included
+# (eigen_no_malloc.hpp), so they cannot start from a header that has Eigen.
+set_source_files_properties(no_allocation_test.cc unified_beta_test.cc
+                            PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 bis_add_gtest(controllers_no_allocation_test SOURCES no_allocation_test.cc
               LABELS controllers)
 bis_add_gtest(controllers_wrapper_test SOURCES wrapper_boundary_test.cc
