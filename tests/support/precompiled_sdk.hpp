@@ -1,6 +1,9 @@
 // The SDK-level tests' precompiled header (cmake/BisPrecompiled.cmake):
-// gtest, Eigen and the SDK headers the controller and robot tests share.
-// Only external and SDK headers: editing a plugin rebuilds only its tests.
+// gtest, Eigen and the SDK's plugin header, which every controller and
+// robot test includes. Not the SDK's math (bis/qp.hpp, bis/energy.hpp):
+// their inline functions instantiate Eigen's dense solvers in every file
+// that sees them, which made the robot tests (which use neither) 45%
+// slower to compile with them here.
 #ifndef BIS_TESTS_SUPPORT_PRECOMPILED_SDK_HPP_
 #define BIS_TESTS_SUPPORT_PRECOMPILED_SDK_HPP_
 
@@ -15,8 +18,6 @@
 #include <string>
 #include <vector>
 
-#include "bis/energy.hpp"
 #include "bis/plugin.hpp"
-#include "bis/qp.hpp"
 
 #endif  // BIS_TESTS_SUPPORT_PRECOMPILED_SDK_HPP_
