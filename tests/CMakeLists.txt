@@ -13,11 +13,17 @@ bis_define_pch(host_tests
   HEADER ${PROJECT_SOURCE_DIR}/tests/support/precompiled_host.hpp
   LIBS bis_host GTest::gtest)
 
+# Reference linear algebra the tests share (tests/support/dense_reference.hpp),
+# compiled once rather than in every test that needs a decomposition.
+add_library(bis_test_support STATIC support/dense_reference.cc)
+target_link_libraries(bis_test_support PUBLIC Eigen3::Eigen)
+target_include_directories(bis_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+
 function(bis_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE bis::sdk GTest::gtest GTest::gtest_main
-                        GTest::gmock ${ARG_LIBS})
+                        GTest::gmock bis_test_support ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/plugins
                              ${PROJECT_SOURCE_DIR}/tests)
   set_target_properties(${name} PROPERTIES

@@ -18,46 +18,10 @@
 #include "controllers/sss/sss.hpp"
 #include "controllers/unified/unified.hpp"
 #include "support/control_input_storage.hpp"
+#include "support/dense_reference.hpp"
 
 namespace bis::testing {
 namespace {
-
-// min |u - u0|^2 s.t. rows u <= rhs by enumerating active sets.
-Eigen::VectorXd enumerate_projection(const Eigen::VectorXd& u0,
-                                     const Eigen::MatrixXd& rows,
-                                     const Eigen::VectorXd& rhs, bool& found) {
-  const int m = static_cast<int>(rows.rows()), n = static_cast<int>(u0.size());
-  double best = std::numeric_limits<double>::infinity();
-  Eigen::VectorXd best_u = u0;
-  found = false;
-  for (int mask = 0; mask < (1 << m); ++mask) {
-    std::vector<int> idx;
-    for (int i = 0; i < m; ++i)
-      if (mask & (1 << i)) idx.push_back(i);
-    if (static_cast<int>(idx.size()) > n) continue;
-    Eigen::VectorXd u = u0;
-    if (!idx.empty()) {
-      Eigen::MatrixXd as(idx.size(), n);
-      Eigen::VectorXd bs(idx.size());
-      for (size_t k = 0; k < idx.size(); ++k) {
-        as.row(k) = rows.row(idx[k]);
-        bs[k] = rhs[idx[k]];
-      }
-      const Eigen::MatrixXd gram = as * as.transpose();
-      if (gram.fullPivLu().rank() < static_cast<int>(idx.size())) continue;
-      u = u0 - as.transpose() * gram.ldlt().solve(as * u0 - bs);
-    }
-    const bool feasible = m == 0 || ((rows * u - rhs).array() <=
-                                     1e-9 * (1 + rhs.cwiseAbs().maxCoeff()))
-                                        .all();
-    if (feasible && (u - u0).squaredNorm() < best) {
-      best = (u - u0).squaredNorm();
-      best_u = u;
-      found = true;
-    }
-  }
-  return best_u;
-}
 
 struct Method {
   const bis_controller_plugin* plugin;
@@ -133,10 +97,12 @@ TEST(controllers_multi_pair, ProjectionsSatisfyEveryEnforcedPair) {
       }
       EXPECT_DOUBLE_EQ(r.phi, worst) << "critical pair = largest energy";
       EXPECT_EQ(r.active_constraints, static_cast<uint32_t>(rows.rows()));
-      bool found = false;
-      const Eigen::VectorXd expected =
-          enumerate_projection(s.u0, rows, rhs, found);
-      if (!found) {
+      const double tolerance =
+          rows.rows() == 0 ? 0.0 : 1e-9 * (1 + rhs.cwiseAbs().maxCoeff());
+      const EnumeratedProjection reference =
+          enumerate_projection(s.u0, rows, rhs, tolerance);
+      const Eigen::VectorXd& expected = reference.u;
+      if (!reference.found) {
         EXPECT_EQ(r.solver_status, BIS_SOLVER_INFEASIBLE);
         continue;
       }
@@ -234,7 +200,8 @@ TEST(controllers_multi_pair, ThreeActiveHalfSpacesAreSolvedToKkt) {
   // u0 violates all three; the projection with all three active is
   // u = u0 - A^T lambda with A A^T lambda = A u0 - b.
   EXPECT_TRUE(((a * s.u0 - b).array() > 0).all());
-  const Eigen::Vector3d lambda = (a * a.transpose()).ldlt().solve(a * s.u0 - b);
+  const Eigen::Vector3d lambda =
+      solve_symmetric(a * a.transpose(), a * s.u0 - b);
   EXPECT_TRUE((lambda.array() > 0).all()) << lambda.transpose();
   const Eigen::Vector3d expected = s.u0 - a.transpose() * lambda;
   EXPECT_LE((r.u - expected).norm(), 1e-12 * (1 + expected.norm()));
@@ -243,7 +210,7 @@ TEST(controllers_multi_pair, ThreeActiveHalfSpacesAreSolvedToKkt) {
   const Eigen::Vector3d slack = b - a * r.u;
   EXPECT_LE(slack.cwiseAbs().maxCoeff(), 1e-12 * (1 + b.cwiseAbs().maxCoeff()));
   const Eigen::Vector3d mult =
-      a.transpose().colPivHouseholderQr().solve(Eigen::Vector3d(s.u0 - r.u));
+      least_squares(a.transpose(), Eigen::Vector3d(s.u0 - r.u));
   EXPECT_LE((a.transpose() * mult - (s.u0 - r.u)).norm(), 1e-12 * 10);
   EXPECT_TRUE((mult.array() > 0).all());
 }

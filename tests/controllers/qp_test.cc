@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "controllers/random_inputs.hpp"
+#include "support/dense_reference.hpp"
 
 namespace bis {
 namespace {
@@ -74,33 +75,7 @@ Eigen::VectorXd brute_force(const Problem& p) {
     if (std::isfinite(p.u_min[j])) append(-e, -p.u_min[j]);
     if (std::isfinite(p.u_max[j])) append(e, p.u_max[j]);
   }
-  const int m = static_cast<int>(rows.rows());
-  double best = std::numeric_limits<double>::infinity();
-  Eigen::VectorXd best_u;
-  for (int mask = 0; mask < (1 << m); ++mask) {
-    std::vector<int> idx;
-    for (int i = 0; i < m; ++i)
-      if (mask & (1 << i)) idx.push_back(i);
-    if (static_cast<int>(idx.size()) > n) continue;
-    Eigen::VectorXd u = p.u0;
-    if (!idx.empty()) {
-      Eigen::MatrixXd as(idx.size(), n);
-      Eigen::VectorXd bs(idx.size());
-      for (size_t k = 0; k < idx.size(); ++k) {
-        as.row(k) = rows.row(idx[k]);
-        bs[k] = rhs[idx[k]];
-      }
-      const Eigen::MatrixXd gram = as * as.transpose();
-      if (gram.fullPivLu().rank() < static_cast<int>(idx.size())) continue;
-      u = p.u0 - as.transpose() * gram.ldlt().solve(as * p.u0 - bs);
-    }
-    if (((rows * u - rhs).array() <= 1e-9).all() &&
-        (u - p.u0).squaredNorm() < best) {
-      best = (u - p.u0).squaredNorm();
-      best_u = u;
-    }
-  }
-  return best_u;
+  return bis::testing::enumerate_projection(p.u0, rows, rhs, 1e-9).u;
 }
 
 TEST(controllers_qp, RandomProblemsAreCertifiedByKkt) {

@@ -24,6 +24,7 @@
 #include "controllers/sss/sss.hpp"
 #include "controllers/unified/unified.hpp"
 #include "support/control_input_storage.hpp"
+#include "support/dense_reference.hpp"
 
 namespace bis::testing {
 namespace {
@@ -105,7 +106,7 @@ void expect_weighted_kkt(const Eigen::VectorXd& u, const Eigen::VectorXd& u0,
     return;
   }
   const Eigen::VectorXd lambda =
-      act.transpose().completeOrthogonalDecomposition().solve(-grad);
+      minimum_norm_least_squares(act.transpose(), -grad);
   EXPECT_LE((grad + act.transpose() * lambda).norm(), 1e-7 * scale)
       << where << ": not stationary in the metric";
   EXPECT_GE(lambda.minCoeff(), -1e-7 * scale) << where << ": negative lambda";

@@ -17,6 +17,7 @@
 #include "scenario/generator.h"
 #include "sim/episode.h"
 #include "sim/random_stream.h"
+#include "support/dense_reference.hpp"
 
 namespace bis::host {
 namespace {
@@ -389,7 +390,7 @@ void check_frame(const Method& m, const bis_control_input& raw,
   }
   Eigen::MatrixXd a(nu, binding.size());
   for (size_t j = 0; j < binding.size(); ++j) a.col(j) = binding[j];
-  const Eigen::VectorXd lambda = a.colPivHouseholderQr().solve(correction);
+  const Eigen::VectorXd lambda = bis::testing::least_squares(a, correction);
   EXPECT_LE((a * lambda - correction).norm(), 1e-8 * scale) << where;
   if (binding.size() <= static_cast<size_t>(nu)) {
     for (int j = 0; j < lambda.size(); ++j)

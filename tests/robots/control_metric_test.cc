@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -19,6 +18,7 @@
 
 #include "robots/model_cases.hpp"
 #include "robots/robot_instance.hpp"
+#include "support/dense_reference.hpp"
 
 namespace bis::test {
 namespace {
@@ -214,16 +214,15 @@ TEST_P(ControlMetric, IsSymmetricPsdOfRankThree) {
   for (const Sample& s : samples()) {
     const Eigen::MatrixXd q = metric(s.x);
     ASSERT_EQ(q, q.transpose()) << "x = " << s.x.transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(q);
-    ASSERT_EQ(eig.info(), Eigen::Success);
-    const Eigen::VectorXd lambda = eig.eigenvalues();  // ascending
+    const bis::testing::SymmetricEigen eig = bis::testing::symmetric_eigen(q);
+    ASSERT_TRUE(eig.ok);
+    const Eigen::VectorXd& lambda = eig.values;  // ascending
     const double largest = lambda[n - 1];
     ASSERT_GT(largest, 0.0);
     for (int i = 0; i < n - 3; ++i) {
       EXPECT_LE(std::abs(lambda[i]), 1e-12 * largest)
           << "x = " << s.x.transpose();
-      EXPECT_LE((position_jacobian(s.x) * eig.eigenvectors().col(i)).norm(),
-                1e-6)
+      EXPECT_LE((position_jacobian(s.x) * eig.vectors.col(i)).norm(), 1e-6)
           << "x = " << s.x.transpose();
     }
     EXPECT_GT(lambda[n - 3], 1e-8 * largest) << "x = " << s.x.transpose();
@@ -244,8 +243,9 @@ TEST_P(ControlMetric, LosesRankAtASingularState) {
   Eigen::VectorXd x = Eigen::VectorXd::Zero(8);
   x[1] = std::numbers::pi / 2.0;
   const Eigen::MatrixXd q = metric(x);
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(q);
-  const Eigen::VectorXd lambda = eig.eigenvalues();
+  const bis::testing::SymmetricEigen eig = bis::testing::symmetric_eigen(q);
+  ASSERT_TRUE(eig.ok);
+  const Eigen::VectorXd& lambda = eig.values;
   ASSERT_GT(lambda[3], 1.0);
   for (int i = 0; i < 3; ++i)
     EXPECT_LE(std::abs(lambda[i]), 1e-12 * lambda[3]) << i;
