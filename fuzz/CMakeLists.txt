@@ -28,8 +28,7 @@ add_library(bis_fuzz_host STATIC
   ${src}/sim/episode_request.cc
   ${src}/sim/kalman_filter.cc
   ${src}/sim/world_entity.cc)
-bis_define_pch(host HEADER ${src}/precompiled.h
-               LIBS bis::sdk bis_proto Boost::filesystem)
+# The host's precompiled header (defined in platform/src).
 bis_use_pch(bis_fuzz_host host)
 target_include_directories(bis_fuzz_host PUBLIC ${src})
 target_link_libraries(bis_fuzz_host PUBLIC bis::sdk bis_proto

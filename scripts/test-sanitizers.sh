@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds bis with AddressSanitizer, LeakSanitizer and UBSan in build-asan/
-# and runs the whole test suite there: about 23 minutes from scratch on 2
-# cores (17 of them the build), a few when incremental. scripts/test.sh runs it after the normal
+# and runs the whole test suite there: about 20 minutes from scratch on 2
+# cores (15 of them the build), a few when incremental. scripts/test.sh runs it after the normal
 # suite; extra arguments go to ctest (e.g. -L reliability). Any sanitizer
 # report fails the test that triggered it.
 set -euo pipefail

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds bis and runs the whole test suite, then
 # runs it again under AddressSanitizer, LeakSanitizer and UBSan
-# (scripts/test-sanitizers.sh, in build-asan/: about 23 more minutes from
+# (scripts/test-sanitizers.sh, in build-asan/: about 20 more minutes from
 # scratch on two cores, a few when incremental). BIS_SKIP_SANITIZERS=1 skips
 # that second pass for a quick local loop.
 set -euo pipefail

@@ -1,9 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# bis_add_gtest(<name> SOURCES ... [LIBS ...]): one GoogleTest program whose
-# cases ctest runs one by one. Tests may include plugin class headers
-# (plugins/<kind>/<name>/<name>.hpp) and the shared helpers in tests/support.
 # The tests' precompiled headers: gtest with the SDK's headers, or with the
 # host's (cmake/BisPrecompiled.cmake).
 bis_define_pch(sdk_tests
@@ -19,6 +16,9 @@ add_library(bis_test_support STATIC support/dense_reference.cc)
 target_link_libraries(bis_test_support PUBLIC Eigen3::Eigen)
 target_include_directories(bis_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 
+# bis_add_gtest(<name> SOURCES ... [LIBS ...]): one GoogleTest program whose
+# cases ctest runs one by one. Tests may include plugin class headers
+# (plugins/<kind>/<name>/<name>.hpp) and the shared helpers in tests/support.
 function(bis_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
