@@ -75,7 +75,9 @@ Eigen::VectorXd brute_force(const Problem& p) {
     if (std::isfinite(p.u_min[j])) append(-e, -p.u_min[j]);
     if (std::isfinite(p.u_max[j])) append(e, p.u_max[j]);
   }
-  return bis::testing::enumerate_projection(p.u0, rows, rhs, 1e-9).u;
+  // Empty when no candidate is feasible: the caller checks the size.
+  const auto r = bis::testing::enumerate_projection(p.u0, rows, rhs, 1e-9);
+  return r.found ? r.u : Eigen::VectorXd();
 }
 
 TEST(controllers_qp, RandomProblemsAreCertifiedByKkt) {
